@@ -60,6 +60,8 @@ add_library(gustwb_core SHARED
   mesh/face_patch.cpp
   geometry/geometry_section.cpp
   geometry/wing_surface.cpp
+  geometry/body_surface.cpp
+  mesh/body_wrap.cpp
   mesh/section_table.cpp
   mesh/flat_plate_grid.cpp
   mesh/swept_volume.cpp

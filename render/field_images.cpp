@@ -394,7 +394,8 @@ int writeGridImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
   surface->GetProperty()->SetDiffuse(0.4);
   scene.renderer->AddActor(surface);
   // Every block face lying in the plane y = 0 (the symmetry plane of a half model, or the
-  // root plane of a full one), as blue grid lines.
+  // root plane of a full one; a wing-body's, most of whose points lie in it, the rest on the
+  // body), as blue grid lines.
   double bounds[6];
   snapshot.wall->GetBounds(bounds);
   const double size = std::max({bounds[1] - bounds[0], bounds[3] - bounds[2], 1e-6});
@@ -408,14 +409,16 @@ int writeGridImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
       for (int side = 0; side < 2; ++side) {
         int extent[6] = {0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1};
         extent[2 * d] = extent[2 * d + 1] = side == 0 ? 0 : dims[d] - 1;
-        bool on_plane = true;
-        for (int k = extent[4]; k <= extent[5] && on_plane; ++k)
-          for (int j = extent[2]; j <= extent[3] && on_plane; ++j)
-            for (int i = extent[0]; i <= extent[1] && on_plane; ++i) {
+        long in_plane = 0, points = 0;
+        for (int k = extent[4]; k <= extent[5]; ++k)
+          for (int j = extent[2]; j <= extent[3]; ++j)
+            for (int i = extent[0]; i <= extent[1]; ++i) {
               double x[3];
               grid->GetPoint(vtkIdType(i + dims[0] * (j + dims[1] * k)), x);
-              on_plane = std::abs(x[1]) <= 1e-9 * size;
+              in_plane += std::abs(x[1]) <= 1e-9 * size;
+              ++points;
             }
+        const bool on_plane = 2 * in_plane > points;
         if (!on_plane) continue;
         vtkNew<vtkStructuredGridGeometryFilter> face;
         face->SetInputData(grid);

@@ -35,8 +35,9 @@ void writePressureChart(const FieldSnapshot& snapshot, const std::filesystem::pa
 ColourScale writeDeformationImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
                                   const std::filesystem::path& png);
 // 3D: the wall's grid (its faces with their edges) and the grid of every block face in the
-// plane y = 0 (a half model's symmetry plane), from the workflow's camera. Returns how many
-// block faces lie in that plane.
+// plane y = 0 (a half model's symmetry plane; a face more than half of whose points lie in it,
+// so that a wing-body's root plane, partly on the body, counts), from the workflow's camera.
+// Returns how many block faces lie in that plane.
 int writeGridImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
                    const std::filesystem::path& png);
 

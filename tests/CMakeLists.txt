@@ -45,6 +45,7 @@ add_executable(unit_tests
   unit/metrics_test.cpp
   unit/naca_c_grid_test.cpp
   unit/wing_grid_test.cpp
+  unit/body_wrap_test.cpp
   unit/grid_files_test.cpp
   unit/flow_solution_test.cpp
   unit/checkpoint_test.cpp
@@ -121,12 +122,19 @@ foreach(wf IN LISTS shipped_workflows)
 endforeach()
 # The 3D workflows run their coarse level in CI (the shipped level is medium, run by hand: the
 # README and the closing notes give its figures), three multigrid levels for the coarse grid.
+# The SST cruises' loads settle to four digits in 100 cycles (their residual stalls near four
+# orders at the wing-body junction): CI runs 300.
 foreach(wf IN ITEMS onera_m6_euler supersonic_rectangular_wing sst_cruise_m09 sst_cruise_m2)
+  set(extra)
+  if(wf MATCHES "^sst_cruise")
+    set(extra --set aerodynamics.steady_iterations=300)
+  endif()
   add_test(NAME workflow.check.${wf}
            COMMAND gustwb check ${PROJECT_SOURCE_DIR}/workflows/${wf}.yaml)
   add_test(NAME workflow.run.${wf}.coarse
            COMMAND gustwb run ${PROJECT_SOURCE_DIR}/workflows/${wf}.yaml
                    --set aerodynamics.grid.level=coarse --set aerodynamics.multigrid_levels=3
+                   ${extra}
                    --output ${CMAKE_CURRENT_BINARY_DIR}/runs/${wf}_coarse --force)
 endforeach()
 # ONERA M6, coarse (30720 cells): six orders, and the loads of this level (a regression: CL
@@ -182,13 +190,17 @@ set_tests_properties(workflow.run.supersonic_rectangular_wing.coarse PROPERTIES
   PASS_REGULAR_EXPRESSION
     "residual fell [8-9][.][0-9][0-9] orders; CL = 0[.]03(3[89]|4[0-9]|5[01]),"
   FAIL_REGULAR_EXPRESSION "error")
-# The SST stand-in's wing alone: runs, and lifts (CL 0.112 at M 0.9 and 0.068 at M 2 when
-# written, coarse; the paper's wing-body has 0.112 at M 2, see the README).
+# The SST stand-in's wing-body (its body wrapped into the grid's root plane): runs, lifts, and
+# reports its loads by component (coarse, 600 cycles, when written: M 0.9 CL 0.1097, wing 0.0926,
+# body 0.0171; M 2 CL 0.0692, wing 0.0581, body 0.0111; the paper's 0.112 at M 2 is for NEXST-1's
+# warped wing, see the README).
 set_tests_properties(workflow.run.sst_cruise_m09.coarse PROPERTIES
-  PASS_REGULAR_EXPRESSION "steady solution: .*CL = 0[.]1[01][0-9][0-9],"
+  PASS_REGULAR_EXPRESSION
+    "steady solution: [^\n]*CL = 0[.]1[01][0-9][0-9],[^\n]*\n[^\n]*wing: CL = 0[.]09[0-9][0-9],[^\n]*\n[^\n]*body: CL = 0[.]01[0-9][0-9],"
   FAIL_REGULAR_EXPRESSION "error")
 set_tests_properties(workflow.run.sst_cruise_m2.coarse PROPERTIES
-  PASS_REGULAR_EXPRESSION "steady solution: .*CL = 0[.]0(6[5-9]|7[0-2])[0-9],"
+  PASS_REGULAR_EXPRESSION
+    "steady solution: [^\n]*CL = 0[.]0(6[5-9]|7[0-2])[0-9],[^\n]*\n[^\n]*wing: CL = 0[.]05[0-9][0-9],[^\n]*\n[^\n]*body: CL = 0[.]01[0-9][0-9],"
   FAIL_REGULAR_EXPRESSION "error")
 # RAE 2822 case 9 against the AR-138 experiment: the residual down 10 orders, CL within 3 % of
 # 0.803 (0.7790 to 0.8269), CD within 5 % of 0.0168 (0.01596 to 0.01764).

@@ -98,7 +98,9 @@ ParamSchema loadsSchema() {
       .atMost(10000)
       .doc(
           "3D: strips of equal width root to tip for spanload.csv (0: one strip per row of "
-          "wall faces of the grid, bounded half way between the rows' centres)");
+          "wall faces of the grid, bounded half way between the rows' centres; on a wing-body, "
+          "whose rows near the body are not planes, 32 strips from the wing's root at the body); a "
+          "strip that holds no face widens the next");
   return s;
 }
 
@@ -296,6 +298,17 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
       if (!grid.wall_component[b][std::size_t(f)].empty())
         patch_component_[grid.blocks[b].name + "/" + mesh::kFaceNames[std::size_t(f)]] =
             grid.wall_component[b][std::size_t(f)];
+  {
+    bool named_wing = false;
+    std::vector<std::array<bool, 6>> wing_face(grid.blocks.size());
+    for (std::size_t b = 0; b < grid.blocks.size(); ++b)
+      for (std::size_t f = 0; f < 6; ++f) {
+        wing_face[b][f] = grid.wall_component[b][f] == "wing";
+        named_wing = named_wing || wing_face[b][f];
+      }
+    if (named_wing)
+      wing_walls_ = [wing_face](std::size_t b, int f) { return wing_face[b][std::size_t(f)]; };
+  }
   std::vector<flow::FlowBlock> blocks;
   for (const auto& b : grid.blocks) blocks.push_back(flow::makeFlowBlock(b));
   {
@@ -656,7 +669,7 @@ void CfdModel::threeDLoads(flow::Coefficients& k, AeroLoads& loads) const {
   if (half_model_) k.cy = k.c_roll = k.c_yaw = 0.0;
   const flow::RootMoments root =
       flow::rootMoments(solver_->blocks(), solver_->boundaries(), solver_->freestream(),
-                        root_point_, solver_->viscous());
+                        root_point_, solver_->viscous(), wing_walls_);
   // [N m] = rho V^2 c^3 times the nondimensional moment (one side's wing, not doubled).
   const double c = reference_.chord;
   const double scale = reference_.density * reference_.velocity * reference_.velocity * c * c * c;
@@ -672,9 +685,19 @@ void CfdModel::writeSpanLoads() const {
   // Strips of equal width, each with the local quarter chord at its middle.
   std::vector<double> edges;
   std::vector<Eigen::Vector3d> quarter;
-  if (span_strips_ > 0) {
-    for (int n = 0; n <= span_strips_; ++n)
-      edges.push_back(y_root + (y_tip - y_root) * double(n) / double(span_strips_));
+  const bool body = context_.geometry && context_.geometry->hasBody();
+  if (span_strips_ > 0 || body) {
+    // Equal strips; on a body from the wing's innermost face (its root at the body).
+    double y0 = y_root;
+    if (body) {
+      y0 = y_tip;
+      for (const auto& w :
+           flow::wallForces(solver_->blocks(), solver_->boundaries(), solver_->freestream()))
+        if (!wing_walls_ || wing_walls_(w.block, w.face)) y0 = std::min(y0, w.centre.y());
+    }
+    const int n_strips = span_strips_ > 0 ? span_strips_ : 32;
+    for (int n = 0; n <= n_strips; ++n)
+      edges.push_back(y0 + (y_tip - y0) * double(n) / double(n_strips));
   } else {
     // The grid's own rows: the distinct y of the wall faces' centres on the wing.
     std::vector<double> rows;
@@ -697,8 +720,17 @@ void CfdModel::writeSpanLoads() const {
     q.y() = y;
     quarter.push_back(q / c_ref);
   }
-  const auto strips = flow::spanStrips(solver_->blocks(), solver_->boundaries(),
-                                       solver_->freestream(), edges, quarter, solver_->viscous());
+  std::vector<flow::SpanStrip> strips =
+      flow::spanStrips(solver_->blocks(), solver_->boundaries(), solver_->freestream(), edges,
+                       quarter, solver_->viscous(), wing_walls_);
+  // A strip that holds no wall face (equal strips narrower than the grid's rows) widens the next.
+  for (std::size_t n = 0; n + 1 < strips.size();)
+    if (strips[n].force.isZero(0.0)) {
+      strips[n + 1].y0 = strips[n].y0;
+      strips.erase(strips.begin() + std::ptrdiff_t(n));
+    } else {
+      ++n;
+    }
   std::ofstream span(context_.output_dir / "spanload.csv");
   span << "eta,y [m],chord [m],cl c/c_ref,cl,cm (c/4),cd c/c_ref\n";
   const Eigen::Vector3d drag_dir(std::cos(alpha), 0.0, std::sin(alpha));
@@ -725,7 +757,7 @@ void CfdModel::writeSpanLoads() const {
     const double y = eta * wing_->tipY();  // [m]
     const geometry::LocalChord lc = wing_->chordAt(y);
     auto points = flow::sectionCut(solver_->blocks(), solver_->boundaries(), solver_->freestream(),
-                                   y / c_ref);
+                                   y / c_ref, wing_walls_);
     // In local chords from the local leading edge; upper surface first, each by x.
     for (auto& pt : points) pt.x = (pt.x * c_ref - lc.leading_edge) / lc.chord;
     std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {

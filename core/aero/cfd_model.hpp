@@ -23,6 +23,7 @@
 #include <memory>
 
 #include "flow/steady_solver.hpp"
+#include "flow/surface_loads.hpp"
 #include "flow/unsteady_solver.hpp"
 #include "geometry/wing_surface.hpp"
 #include "gustwb/aerodynamic_model.hpp"
@@ -78,8 +79,11 @@ class CfdModel final : public AerodynamicModel {
   double reference_area_ = 1.0;  // [c^2]
   bool half_model_ = false;      // 3D, y >= 0 with a symmetry plane: forces are doubled
   bool three_d_ = false;
-  std::string quality_report_;                            // the grid's (mesh/grid_quality.hpp)
-  std::map<std::string, std::string> patch_component_;    // "block/face" -> its walls' component
+  std::string quality_report_;                          // the grid's (mesh/grid_quality.hpp)
+  std::map<std::string, std::string> patch_component_;  // "block/face" -> its walls' component
+  // The wing's walls, for the span loads, root moments and cuts: the faces of the component
+  // "wing" when the grid names one (a wing-body's body left out), else every wall.
+  flow::WallSelection wing_walls_;
   std::unique_ptr<geometry::WingSurface> wing_;           // the geometry section's wing, or null
   Eigen::Vector3d root_point_ = Eigen::Vector3d::Zero();  // root moments' axes [c]
   std::vector<double> section_eta_{0.2, 0.4, 0.6, 0.8, 0.9, 0.95};

@@ -13,13 +13,14 @@ std::vector<SpanStrip> spanStrips(const std::vector<FlowBlock>& blocks,
                                   const Boundaries& boundaries, const Freestream& inf,
                                   const std::vector<double>& edges,
                                   const std::vector<Eigen::Vector3d>& quarter_chords,
-                                  const ViscousSettings* viscous) {
+                                  const ViscousSettings* viscous, const WallSelection& select) {
   std::vector<SpanStrip> strips(edges.size() - 1);
   for (std::size_t n = 0; n < strips.size(); ++n) {
     strips[n].y0 = edges[n];
     strips[n].y1 = edges[n + 1];
   }
   for (const WallForce& w : wallForces(blocks, boundaries, inf, viscous)) {
+    if (select && !select(w.block, w.face)) continue;
     const double y = w.centre.y();
     if (y < edges.front() || y > edges.back()) continue;
     const std::size_t n = std::min<std::size_t>(
@@ -32,11 +33,12 @@ std::vector<SpanStrip> spanStrips(const std::vector<FlowBlock>& blocks,
 }
 
 std::vector<CutPoint> sectionCut(const std::vector<FlowBlock>& blocks, const Boundaries& boundaries,
-                                 const Freestream& inf, double y_s) {
+                                 const Freestream& inf, double y_s, const WallSelection& select) {
   std::vector<CutPoint> out;
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
     const FlowBlock& b = blocks[bi];
     for (const FaceBoundary& fb : boundaries.faces()[bi]) {
+      if (select && !select(bi, fb.face)) continue;
       auto wall = [&](long a, long c) {
         return a >= 0 && c >= 0 && a < fb.extent[0] && c < fb.extent[1] &&
                fb.kind[std::size_t(a + fb.extent[0] * c)] == BoundaryKind::SlipWall;
@@ -77,10 +79,10 @@ std::vector<CutPoint> sectionCut(const std::vector<FlowBlock>& blocks, const Bou
 
 RootMoments rootMoments(const std::vector<FlowBlock>& blocks, const Boundaries& boundaries,
                         const Freestream& inf, const Eigen::Vector3d& root,
-                        const ViscousSettings* viscous) {
+                        const ViscousSettings* viscous, const WallSelection& select) {
   RootMoments m;
   for (const WallForce& w : wallForces(blocks, boundaries, inf, viscous)) {
-    if (w.centre.y() <= root.y()) continue;
+    if (w.centre.y() <= root.y() || (select && !select(w.block, w.face))) continue;
     const Eigen::Vector3d r = (w.centre - root).cross(w.force);
     m.bending += r.x();
     m.torsion += r.y();

@@ -11,6 +11,8 @@
 //   root moments      about an axis through a root point: bending about x, (r x f)_x, and
 //                     torsion about y, (r x f)_y, of the faces outboard of it
 //
+// Each takes the walls `select` picks (all when it is empty).
+//
 // Units: lengths in chords, forces in rho_inf V_inf^2 c^2 (nondimensional, as the flow's).
 #pragma once
 
@@ -19,6 +21,7 @@
 #include <Eigen/Core>
 
 #include "flow/boundaries.hpp"
+#include "flow/surface_loads.hpp"
 #include "flow/viscous_residual.hpp"
 
 namespace gustwb::flow {
@@ -35,7 +38,8 @@ std::vector<SpanStrip> spanStrips(const std::vector<FlowBlock>& blocks,
                                   const Boundaries& boundaries, const Freestream& inf,
                                   const std::vector<double>& edges,
                                   const std::vector<Eigen::Vector3d>& quarter_chords,
-                                  const ViscousSettings* viscous = nullptr);
+                                  const ViscousSettings* viscous = nullptr,
+                                  const WallSelection& select = {});
 
 struct CutPoint {
   Eigen::Vector3d x;  // [c]
@@ -45,7 +49,8 @@ struct CutPoint {
 
 // The cut of the wall at y = y_s [c], in no particular order.
 std::vector<CutPoint> sectionCut(const std::vector<FlowBlock>& blocks, const Boundaries& boundaries,
-                                 const Freestream& inf, double y_s);
+                                 const Freestream& inf, double y_s,
+                                 const WallSelection& select = {});
 
 struct RootMoments {
   double bending = 0.0;  // about +x through the root point [rho V^2 c^3]
@@ -55,6 +60,6 @@ struct RootMoments {
 // Of the wall faces with y > root.y().
 RootMoments rootMoments(const std::vector<FlowBlock>& blocks, const Boundaries& boundaries,
                         const Freestream& inf, const Eigen::Vector3d& root,
-                        const ViscousSettings* viscous = nullptr);
+                        const ViscousSettings* viscous = nullptr, const WallSelection& select = {});
 
 }  // namespace gustwb::flow

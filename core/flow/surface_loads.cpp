@@ -18,6 +18,7 @@ struct WallFace {
   Eigen::Vector3d s_out;   // out of the flow, into the body [c^2]
   std::size_t cell;        // the wall cell's index in its block
   const FlowBlock* block;
+  std::size_t block_index;
 };
 
 template <class Visit>
@@ -33,7 +34,7 @@ void forEachWallFace(const std::vector<FlowBlock>& blocks, const Boundaries& bou
           // The face centre is the mean of its corners (a cell-centred grid has no wall point).
           visit(WallFace{b.name + "/" + kFaceNames[fb.face], fb.face, a, c,
                          boundaryFaceCentre(b, fb.face, a, c), outwardArea(b, fb.face, a, c),
-                         std::size_t(b.index(cell[0], cell[1], cell[2])), &b});
+                         std::size_t(b.index(cell[0], cell[1], cell[2])), &b, bi});
         }
   }
 }
@@ -105,7 +106,7 @@ std::vector<WallForce> wallForces(const std::vector<FlowBlock>& blocks,
                                   const ViscousSettings* viscous) {
   std::vector<WallForce> out;
   forEachWallFace(blocks, boundaries, [&](const WallFace& w) {
-    out.push_back({w.centre, faceForce(w, inf.p, viscous)});
+    out.push_back({w.centre, faceForce(w, inf.p, viscous), w.block_index, w.face});
   });
   return out;
 }

@@ -9,6 +9,7 @@
 // to port, z up), all moments over the reference chord (c = 1), not the span.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -56,7 +57,12 @@ std::vector<PatchLoads> wallCoefficientsByPatch(const std::vector<FlowBlock>& bl
 struct WallForce {
   Eigen::Vector3d centre;
   Eigen::Vector3d force;
+  std::size_t block = 0;  // the block and its face (BlockFace order) the wall face is on
+  int face = 0;
 };
+// Which walls a load takes, by block and block face (one component's: the wing's span loads
+// without the body); empty: every wall.
+using WallSelection = std::function<bool(std::size_t block, int face)>;
 std::vector<WallForce> wallForces(const std::vector<FlowBlock>& blocks,
                                   const Boundaries& boundaries, const Freestream& inf,
                                   const ViscousSettings* viscous = nullptr);

@@ -1,6 +1,7 @@
 #include "mesh/block_split.hpp"
 
 #include <fmt/format.h>
+#include <algorithm>
 
 #include "gustwb/error.hpp"
 
@@ -74,6 +75,31 @@ std::vector<SplitPiece> splitBlocks(const std::vector<StructuredBlock>& blocks,
     todo.push_back(std::move(first));
   }
   return done;
+}
+
+FaceKinds pieceKinds(const FaceKinds& parent, const std::array<std::size_t, 3>& parent_points,
+                     const SplitPiece& piece) {
+  FaceKinds out = parent;
+  out.patches.clear();
+  const auto& n = piece.block.points;
+  for (FacePatch p : parent.patches) {
+    const int d = p.face / 2;  // the face's normal direction
+    const bool on_parent_face =
+        p.face % 2 == 0
+            ? piece.offset[std::size_t(d)] == 0
+            : piece.offset[std::size_t(d)] + n[std::size_t(d)] == parent_points[std::size_t(d)];
+    if (!on_parent_face) continue;
+    bool empty = false;
+    for (int t = 0; t < 2; ++t) {
+      const std::size_t dir = std::size_t((d + 1 + t) % 3);
+      const long shift = long(piece.offset[dir]), cells = long(n[dir]) - 1;
+      p.lo[std::size_t(t)] = std::max(0L, p.lo[std::size_t(t)] - shift);
+      p.hi[std::size_t(t)] = std::min(cells, p.hi[std::size_t(t)] - shift);
+      empty = empty || p.lo[std::size_t(t)] >= p.hi[std::size_t(t)];
+    }
+    if (!empty) out.patches.push_back(p);
+  }
+  return out;
 }
 
 }  // namespace gustwb::mesh

@@ -25,8 +25,8 @@ ParamSchema gridSchema() {
           "Build the grid: naca_c_grid, a C-grid with a wake cut around a NACA 4-digit section; "
           "airfoil_c_grid, the same around a section from section_file; flat_plate, a plate "
           "one chord long with a block ahead of it (mesh/flat_plate_grid.hpp); wing_c_h, a C-H "
-          "grid round the geometry section's wing from its symmetry plane "
-          "(mesh/wing_c_h_grid.hpp)");
+          "grid round the geometry section's wing from its symmetry plane, wrapped onto its "
+          "body when it has one (mesh/wing_c_h_grid.hpp)");
   s.path("section_file")
       .optional()
       .doc(
@@ -381,8 +381,9 @@ GridSet buildGrid(const ParamSet& p, const GridRequest& r) {
     }
     GridSet split;
     for (auto& piece : pieces) {
+      split.kinds.push_back(
+          pieceKinds(out.kinds[piece.parent], out.blocks[piece.parent].points, piece));
       split.blocks.push_back(std::move(piece.block));
-      split.kinds.push_back(out.kinds[piece.parent]);
       split.wall_component.push_back(out.wall_component[piece.parent]);
     }
     r.log->info("grid: split into {} blocks of at most {} cells", split.blocks.size(), max_cells);

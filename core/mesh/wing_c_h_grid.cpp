@@ -2,12 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
+#include "geometry/body_surface.hpp"
 #include "geometry/wing_surface.hpp"
 #include "gustwb/error.hpp"
+#include "mesh/body_wrap.hpp"
 #include "mesh/c_grid_plane.hpp"
 #include "mesh/stretching.hpp"
 
@@ -35,18 +39,52 @@ std::vector<double> spanPlanes(double y_root, double y_tip, double far, std::siz
   return y;
 }
 
+// The computational point (x, y_c, z_c) of the wing's surface at chord fraction xi on a side
+// whose wrapped span is y_c (body_wrap.hpp): the physical span y at which Im J = y_c, by
+// bisection between the root station (inside the body, where the wing is not) and the tip.
+Eigen::Vector3d wrappedWingPoint(const geometry::WingSurface& wing, const BodyWrap& wrap,
+                                 double y_c, double xi, int side) {
+  const double z_axis = wrap.body().axisZ();
+  auto g = [&](double y) {
+    const Eigen::Vector3d p = wing.point(y, xi, side);
+    const double r = wrap.radius(p.x(), y_c);
+    if (std::norm(std::complex<double>(p.z() - z_axis, y)) <= r * r) return -1.0 - y_c;
+    return wrap.joukowski(p.x(), y, p.z(), y_c).imag() - y_c;
+  };
+  double lo = wing.rootY(), hi = wing.tipY();
+  for (int n = 0; n < 64; ++n) {
+    const double mid = 0.5 * (lo + hi);
+    (g(mid) < 0.0 ? lo : hi) = mid;
+  }
+  const double y = 0.5 * (lo + hi);
+  const Eigen::Vector3d p = wing.point(y, xi, side);
+  return {p.x(), y_c, wrap.joukowski(p.x(), y, p.z(), y_c).real() + z_axis};
+}
+
+// The chord line through a section's leading and trailing edges [m], and a point in its local
+// chords (xi, 0, zeta): WingSurface::place undone.
+geometry::LocalChord chordThrough(const Eigen::Vector3d& le, const Eigen::Vector3d& te) {
+  geometry::LocalChord c;
+  c.leading_edge = le;
+  c.chord = std::hypot(te.x() - le.x(), te.z() - le.z());
+  c.twist = std::atan2(-(te.z() - le.z()), te.x() - le.x());
+  return c;
+}
+Eigen::Vector3d localChords(const geometry::LocalChord& c, const Eigen::Vector3d& p) {
+  const double dx = (p.x() - c.leading_edge.x()) / c.chord,
+               dz = (p.z() - c.leading_edge.z()) / c.chord;
+  const double cs = std::cos(c.twist), sn = std::sin(c.twist);
+  return {dx * cs - dz * sn, 0.0, dx * sn + dz * cs};
+}
+
 }  // namespace
 
 GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& s) {
-  if (geometry.hasBody())
-    throw Error(
-        "the wing grid generator grids a wing alone: a wing-body grid is not generated yet "
-        "(remove geometry.body, or bring the grid as Plot3D)");
   const geometry::WingSurface wing(geometry.wing);
-  if (std::abs(wing.rootY()) > 1e-12)
+  if (!geometry.hasBody() && std::abs(wing.rootY()) > 1e-12)
     throw Error(fmt::format(
-        "the wing grid starts at the symmetry plane: the root station must lie at y = 0, "
-        "found y = {} m",
+        "the wing grid starts at the symmetry plane: the root station must lie at y = 0 (or "
+        "inside a body), found y = {} m",
         wing.rootY()));
   if (s.level < 0 || s.level > 2) throw Error("grid level must be 0 (coarse), 1 or 2");
   const std::size_t f = std::size_t(1) << s.level;  // cells per coarse cell
@@ -68,7 +106,7 @@ GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& s) 
   const double x_centre = 0.5 * (x_front + x_back), radius = far + 0.5 * (x_back - x_front);
   const double x_outflow = x_back + far;
   const std::vector<double> y =
-      spanPlanes(wing.rootY(), wing.tipY(), far, n_wing, n_beyond, s.tip_spacing_fraction);
+      spanPlanes(0.0, wing.tipY(), far, n_wing, n_beyond, s.tip_spacing_fraction);
 
   // The tip: the section's thickness closes by the last station, so that the span ends there
   // (flat: at the tip plane itself, the last row of wall faces bevelled over one span cell;
@@ -84,6 +122,48 @@ GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& s) 
   };
 
   const std::size_t half = n_section / 2;
+  // Chord fraction and side of the section's point m (lower trailing edge, leading edge, upper).
+  auto fraction = [&](std::size_t m) {
+    const double u = m < half ? double(half - m) / double(half) : double(m - half) / double(half);
+    return 0.5 * (1.0 - std::cos(std::numbers::pi * u));
+  };
+  auto side = [&](std::size_t m) { return m < half ? -1 : 1; };
+
+  // A body: the grid is generated in the wrap's computational space and wrapped onto it
+  // (body_wrap.hpp), the fading over y_blend finished well inboard of the tip's closing.
+  std::optional<BodyWrap> wrap;
+  if (geometry.hasBody()) {
+    const geometry::BodySurface body(geometry.body);
+    const double r_max = body.maxRadius();
+    if (std::abs(body.axisY()) > 1e-12)
+      throw Error(fmt::format(
+          "geometry.body.nose_m: the body's axis must lie in the symmetry plane (y = 0), found "
+          "y = {} m",
+          body.axisY()));
+    const double y_blend = std::min(4.0 * r_max, 0.75 * (wing.tipY() - tip_half));
+    if (!(r_max > 0.0) || y_blend < 2.0 * r_max)
+      throw Error(fmt::format(
+          "the wing-body grid needs a body radius well inside the span: the largest radius "
+          "{} m is more than 3/8 of the span to the tip's closing ({} m)",
+          r_max, wing.tipY() - tip_half));
+    if (body.noseX() <= x_centre - radius || body.tailX() >= x_outflow)
+      throw Error(
+          fmt::format("the body (x = {} to {} m) reaches the far field (x = {} to {} m): lengthen "
+                      "far_field_root_chords",
+                      body.noseX(), body.tailX(), x_centre - radius, x_outflow));
+    for (std::size_t m = 0; m <= n_section; ++m) {
+      const Eigen::Vector3d p = wing.point(wing.rootY(), fraction(m), side(m));
+      if (std::hypot(p.z() - body.axisZ(), p.y()) >= body.radius(p.x()))
+        throw Error(fmt::format(
+            "the wing's root station (y = {} m) must lie inside the body, so that the wing "
+            "meets it: its {} surface at x/c = {:.4g} (x = {:.6g}, z = {:.6g} m) is outside the "
+            "body's radius {:.6g} m there",
+            wing.rootY(), side(m) > 0 ? "upper" : "lower", fraction(m), p.x(), p.z(),
+            body.radius(p.x())));
+    }
+    wrap.emplace(body, y_blend);
+  }
+
   const std::size_t ni = n_section + 1 + 2 * n_wake, nj = n_normal + 1, nk = y.size();
   StructuredBlock b;
   b.name = "wing";
@@ -93,19 +173,25 @@ GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& s) 
                                        // normals
   for (std::size_t k = 0; k < nk; ++k) {
     const double yk = y[k];
-    const geometry::LocalChord c = yk <= wing.tipY() ? wing.chordAt(yk) : tip;
+    geometry::LocalChord c = yk <= wing.tipY() ? wing.chordAt(yk) : tip;
     const double scale = closing(yk);
     // The section in local chords, lower trailing edge over the leading edge to the upper.
     std::vector<Eigen::Vector3d> section(n_section + 1);
-    for (std::size_t m = 0; m <= n_section; ++m) {
-      const bool lower = m < half;
-      const double u = lower ? double(half - m) / double(half) : double(m - half) / double(half);
-      const double xi = 0.5 * (1.0 - std::cos(std::numbers::pi * u));
-      section[m] =
-          m == half
-              ? Eigen::Vector3d::Zero()
-              : Eigen::Vector3d(xi, 0.0,
-                                scale * wing.offset(std::min(yk, wing.tipY()), xi, lower ? -1 : 1));
+    if (wrap && yk < wrap->blendSpan()) {
+      // The wing's points whose wrapped span is yk, and the chord line through them.
+      std::vector<Eigen::Vector3d> q(n_section + 1);
+      for (std::size_t m = 0; m <= n_section; ++m)
+        q[m] = wrappedWingPoint(wing, *wrap, yk, m == half ? 0.0 : fraction(m), side(m));
+      c = chordThrough(q[half], 0.5 * (q.front() + q.back()));
+      for (std::size_t m = 0; m <= n_section; ++m) section[m] = localChords(c, q[m]);
+      section[half] = Eigen::Vector3d::Zero();
+      section.front() = section.back() = Eigen::Vector3d(1.0, 0.0, 0.0);
+    } else {
+      for (std::size_t m = 0; m <= n_section; ++m)
+        section[m] = m == half ? Eigen::Vector3d::Zero()
+                               : Eigen::Vector3d(fraction(m), 0.0,
+                                                 scale * wing.offset(std::min(yk, wing.tipY()),
+                                                                     fraction(m), side(m)));
     }
     CGridPlaneSettings p;
     p.points_normal = nj;
@@ -137,11 +223,40 @@ GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& s) 
         b.z[n] = x.z();
       }
   }
+  FaceKinds kinds{{"imin", BoundaryKind::FarField}, {"imax", BoundaryKind::FarField},
+                  {"jmin", BoundaryKind::SlipWall}, {"jmax", BoundaryKind::FarField},
+                  {"kmin", BoundaryKind::Symmetry}, {"kmax", BoundaryKind::FarField}};
+  if (wrap) {
+    for (std::size_t n = 0; n < b.x.size(); ++n) {
+      const Eigen::Vector3d p = wrap->physical({b.x[n], b.y[n], b.z[n]});
+      b.x[n] = p.x();
+      b.y[n] = p.y();
+      b.z[n] = p.z();
+    }
+    // The root plane's faces off the symmetry plane are the body's walls, one patch per run of
+    // them along each i column (the faces over the crowns, where body and symmetry plane meet
+    // at a right angle, cut the corner: they are the body's too).
+    const double off_plane = 1e-12 * c_root;  // [m]
+    for (std::size_t i = 0; i + 1 < ni; ++i) {
+      long run = -1;
+      for (std::size_t j = 0; j < nj; ++j) {
+        bool body = false;
+        if (j + 1 < nj)
+          for (std::size_t n : {b.index(i, j, 0), b.index(i + 1, j, 0), b.index(i, j + 1, 0),
+                                b.index(i + 1, j + 1, 0)})
+            body = body || b.y[n] > off_plane;
+        if (body && run < 0) run = long(j);
+        if (!body && run >= 0) {
+          kinds.patches.push_back(
+              {4, {long(i), run}, {long(i) + 1, long(j)}, BoundaryKind::SlipWall});
+          run = -1;
+        }
+      }
+    }
+  }
   GridSet grid;
-  const FaceKinds kinds{{"imin", BoundaryKind::FarField}, {"imax", BoundaryKind::FarField},
-                        {"jmin", BoundaryKind::SlipWall}, {"jmax", BoundaryKind::FarField},
-                        {"kmin", BoundaryKind::Symmetry}, {"kmax", BoundaryKind::FarField}};
   grid.add(b, kinds, "wing");
+  if (wrap) grid.wall_component[0][4] = "body";
   if (!geometry.half_model) {
     // The starboard side: mirrored in y, k reversed (a mirror alone would be left-handed).
     StructuredBlock m;
@@ -158,7 +273,9 @@ GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& s) 
     FaceKinds mirrored = kinds;
     mirrored["kmin"] = BoundaryKind::FarField;  // y = -far; kmax, the root plane, matches
     mirrored["kmax"] = BoundaryKind::Symmetry;
+    for (FacePatch& patch : mirrored.patches) patch.face = 5;  // the body, on the root plane
     grid.add(std::move(m), mirrored, "wing");
+    if (wrap) grid.wall_component[1][5] = "body";
   }
   return grid;
 }

@@ -17,6 +17,15 @@
 // kmax far field. A full model adds the block mirrored in y (k reversed, so right-handed), whose
 // root plane matches the first's.
 //
+// A wing-body: the same grid is generated in the computational space of the body wrap
+// (body_wrap.hpp: a Joukowski map per cross-section) and wrapped, so that the root plane lies on
+// the body and on the symmetry plane around it and the wing's root row on the wing-body
+// junction (the wing's points found at the span where their wrapped span is the plane's). The
+// root plane's faces off the symmetry plane are wall patches of the component "body"; the wing's
+// root station must lie inside the body (at y = 0, or where the body still holds the section).
+// The body's nose and tail are resolved by the C-grid's front and wake cells, which grow towards
+// the far field: a body far ahead of the wing or behind it wants more cells_normal / cells_wake.
+//
 // Levels: cell counts are given for the coarse level and doubled per level (medium x2, fine x4
 // in every direction), the first cell heights halved, so the three are one family for a
 // Richardson study; the first cell height given is the fine level's.
@@ -46,9 +55,10 @@ struct WingGridSettings {
   double orthogonal_wall_root_chords = 0.0;
 };
 
-// The wing's grid [m]: one block (two for a full model), its walls the component "wing".
-// Throws gustwb::Error for a geometry it cannot grid (a root station off the symmetry plane, a
-// body), naming what is wrong.
+// The wing's grid [m]: one block (two for a full model), its walls the components "wing" and
+// (with a body) "body". Throws gustwb::Error for a geometry it cannot grid (a root station off
+// the symmetry plane or outside the body, a body off the symmetry plane or too wide for the
+// span, a body reaching the far field), naming what is wrong.
 GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& settings);
 
 }  // namespace gustwb::mesh

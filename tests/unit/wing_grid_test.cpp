@@ -11,6 +11,7 @@
 
 #include "flow/boundaries.hpp"
 #include "flow/surface_loads.hpp"
+#include "geometry/body_surface.hpp"
 #include "geometry/wing_surface.hpp"
 #include "gustwb/error.hpp"
 #include "mesh/block_split.hpp"
@@ -88,6 +89,16 @@ TEST(WingSurface, TheSstStandInsAreaAndMeanChordAreTheIssues) {
   const geometry::WingSurface w(sstWing().wing);
   EXPECT_NEAR(2.0 * w.area(), 10.129, 5e-4);
   EXPECT_NEAR(w.meanAerodynamicChord(), 2.7544, 5e-4);
+}
+
+// A Sears-Haack body on the x axis [m].
+BodyGeometry searsHaack(double nose_x, double length, double max_radius) {
+  BodyGeometry b;
+  b.shape = BodyShape::SearsHaack;
+  b.nose = Eigen::Vector3d(nose_x, 0.0, 0.0);
+  b.length = length;
+  b.max_radius = max_radius;
+  return b;
 }
 
 // Builds the flow blocks and boundaries of a grid set (throws what the grid or the matching
@@ -206,11 +217,111 @@ TEST(WingCHGrid, ClearErrorsForWhatItCannotGrid) {
   g.wing.stations[0].leading_edge.y() = 0.2;
   g.wing.stations[1].leading_edge.y() = 1.2;
   EXPECT_THAT([&] { wingCHGrid(g, WingGridSettings{}); },
-              ThrowsMessage<Error>(HasSubstr("the root station must lie at y = 0, found y = 0.2")));
+              ThrowsMessage<Error>(HasSubstr(
+                  "the root station must lie at y = 0 (or inside a body), found y = 0.2")));
+  // A body: its axis off the symmetry plane, a radius too large for the span, a root station
+  // outside it.
   g = taperedWing(30.0, 0.1, SectionShape::Naca4);
-  g.body.shape = BodyShape::SearsHaack;
+  g.body = searsHaack(-1.0, 3.0, 0.15);
+  g.body.nose.y() = 0.1;
   EXPECT_THAT([&] { wingCHGrid(g, WingGridSettings{}); },
-              ThrowsMessage<Error>(HasSubstr("wing-body grid is not generated yet")));
+              ThrowsMessage<Error>(HasSubstr("the body's axis must lie in the symmetry plane")));
+  g.body = searsHaack(-1.0, 3.0, 0.4);
+  EXPECT_THAT([&] { wingCHGrid(g, WingGridSettings{}); },
+              ThrowsMessage<Error>(HasSubstr("the largest radius 0.4 m is more than 3/8")));
+  g.body = searsHaack(-1.0, 3.0, 0.03);
+  EXPECT_THAT([&] { wingCHGrid(g, WingGridSettings{}); },
+              ThrowsMessage<Error>(HasSubstr("must lie inside the body")));
+}
+
+TEST(WingBodyGrid, TheRootPlaneWrapsOntoTheBodyAndTheSymmetryPlaneAndTheWingMeetsTheBody) {
+  WingGridSettings s;
+  s.level = 0;
+  s.cells_section = 32;
+  s.wall_spacing_fine = 1e-3;
+  AircraftGeometry g = sstWing();
+  g.body = searsHaack(0.0, 11.5, 0.33);  // the SST stand-in's
+  for (bool half : {true, false}) {
+    SCOPED_TRACE(half ? "half model" : "full model");
+    g.half_model = half;
+    const GridSet grid = wingCHGrid(g, s);
+    const StructuredBlock& b = grid.blocks.front();
+    const geometry::BodySurface body(g.body);
+    const geometry::WingSurface wing(g.wing);
+    // Every point of the root plane on the body, or on the symmetry plane outside it.
+    std::size_t on_body = 0;
+    for (std::size_t j = 0; j < b.points[1]; ++j)
+      for (std::size_t i = 0; i < b.points[0]; ++i) {
+        const Eigen::Vector3d p = b.point(i, j, 0);
+        const double rho = std::hypot(p.y(), p.z()), r = body.radius(p.x());
+        const bool body_point = r > 0.0 && std::abs(rho - r) < 1e-9;
+        on_body += body_point;
+        EXPECT_TRUE(body_point || (std::abs(p.y()) < 1e-12 && rho >= r - 1e-9))
+            << "point " << i << ", " << j << " at " << p.transpose();
+      }
+    EXPECT_GT(on_body, 200u);
+    // The wing's root row on both the body and the wing (untwisted, flat: z is the section's).
+    for (std::size_t i = 8; i <= 40; ++i) {
+      const Eigen::Vector3d p = b.point(i, 0, 0);
+      EXPECT_NEAR(std::hypot(p.y(), p.z()), body.radius(p.x()), 1e-9) << i;
+      EXPECT_GT(p.y(), 0.25);
+      const geometry::LocalChord c = wing.chordAt(p.y());
+      const double xi = (p.x() - c.leading_edge.x()) / c.chord;
+      EXPECT_NEAR(p.z(), c.chord * wing.offset(p.y(), xi, p.z() >= 0.0 ? 1 : -1), 1e-9) << i;
+    }
+    // Past the wrap's fading (4 radii) the planes are the wing alone's.
+    const GridSet alone = [&] {
+      AircraftGeometry w = g;
+      w.body = BodyGeometry{};
+      return wingCHGrid(w, s);
+    }();
+    const StructuredBlock& a = alone.blocks.front();
+    std::size_t planes_alike = 0;
+    for (std::size_t k = 0; k < b.points[2]; ++k) {
+      if (a.point(0, 0, k).y() <= 4.0 * 0.33 + 1e-9) continue;
+      double largest = 0.0;
+      for (std::size_t j = 0; j < b.points[1]; ++j)
+        for (std::size_t i = 0; i < b.points[0]; ++i)
+          largest = std::max(largest, (b.point(i, j, k) - a.point(i, j, k)).norm());
+      EXPECT_LT(largest, 1e-9) << "plane " << k;
+      ++planes_alike;
+    }
+    EXPECT_GT(planes_alike, 10u);
+    // The body's walls are the component "body", valid cells throughout, and in the full model
+    // the symmetry plane (not the body) matches the mirror's root plane.
+    std::vector<flow::FlowBlock> blocks;
+    const flow::Boundaries bc = boundariesOf(grid, blocks);
+    EXPECT_EQ(grid.wall_component[0][4], "body");
+    const std::size_t wing_faces = 32u * 16u * (half ? 1u : 2u);
+    EXPECT_GT(wallFaces(bc), wing_faces + (half ? 1u : 2u) * 150u);
+    std::size_t body_faces = 0;
+    for (const auto& p : grid.kinds.front().patches)
+      body_faces += std::size_t((p.hi[0] - p.lo[0]) * (p.hi[1] - p.lo[1]));
+    EXPECT_EQ(wallFaces(bc), wing_faces + (half ? 1u : 2u) * body_faces);
+    if (!half) {
+      EXPECT_EQ(grid.wall_component[1][5], "body");
+      EXPECT_EQ(bc.interfaceCells(),
+                2u * (2u * 8u * 24u + 32u * 8u) + 2u * (48u * 16u - body_faces));
+    }
+  }
+}
+
+TEST(WingBodyGrid, ValidCellsAtSweepsOf0To70DegAndThicknessOf3To12Percent) {
+  WingGridSettings s;
+  s.level = 0;
+  s.cells_section = 32;
+  s.wall_spacing_fine = 2.5e-4;
+  for (double sweep : {0.0, 35.0, 70.0})
+    for (double t : {0.03, 0.12}) {
+      SCOPED_TRACE(::testing::Message() << "sweep " << sweep << " deg, t/c " << t);
+      AircraftGeometry g = taperedWing(sweep, t, SectionShape::Naca4);
+      g.body = searsHaack(-1.0, 3.0, 0.15);
+      const GridSet grid = wingCHGrid(g, s);
+      std::vector<flow::FlowBlock> blocks;
+      EXPECT_NO_THROW(boundariesOf(grid, blocks));  // every volume > 0
+      const auto q = gridQuality(grid.blocks, {{false, false, false}});
+      EXPECT_GT(q.smallest_volume.value, 0.0);
+    }
 }
 
 TEST(BlockSplit, PiecesAreBoundedWholeForMultigridAndMatchAgain) {

@@ -65,6 +65,47 @@ TEST(Wing3d, FreeStreamIsPreservedOnTheSplitCHGridWithEveryCut) {
   }
 }
 
+TEST(Wing3d, FreeStreamIsPreservedOnTheWingBodyGrid) {
+  // The swept wing on a Sears-Haack body (length 3 m, radius 0.2 m, nose 1 m ahead of the root's
+  // leading edge), its root plane wrapped onto the body and the symmetry plane, split into
+  // blocks: the body's patches move with their pieces.
+  for (bool half : {true, false}) {
+    SCOPED_TRACE(half ? "half model" : "full model");
+    AircraftGeometry g = sweptWing(half);
+    g.body.shape = BodyShape::SearsHaack;
+    g.body.nose = Eigen::Vector3d(-1.0, 0.0, 0.0);
+    g.body.length = 3.0;
+    g.body.max_radius = 0.2;
+    mesh::WingGridSettings s;
+    s.level = 0;
+    s.cells_section = 32;
+    s.wall_spacing_fine = 5e-4;
+    const mesh::GridSet whole = mesh::wingCHGrid(g, s);
+    mesh::GridSet grid;
+    for (auto& p : mesh::splitBlocks(whole.blocks, 5000, 4, {true, false, true})) {
+      mesh::FaceKinds k = mesh::pieceKinds(whole.kinds[p.parent], whole.blocks[p.parent].points, p);
+      grid.add(std::move(p.block), std::move(k), "wing");
+    }
+    std::size_t body_faces = 0;
+    for (auto& k : grid.kinds) {
+      k["jmin"] = BoundaryKind::FarField;  // as above: the test is of the grid, not the walls
+      for (auto& patch : k.patches) {
+        body_faces += std::size_t((patch.hi[0] - patch.lo[0]) * (patch.hi[1] - patch.lo[1]));
+        patch.kind = BoundaryKind::FarField;
+      }
+    }
+    EXPECT_GT(body_faces, (half ? 1u : 2u) * 150u);
+    std::vector<FlowBlock> blocks;
+    for (const auto& b : grid.blocks) blocks.push_back(makeFlowBlock(b));
+    FlowSolver solver(std::move(blocks), grid.kinds, test::fluxScheme("hllew"),
+                      freestream(0.84, 3.06 * kDeg), Reconstruction{});
+    solver.initializeFreestream();
+    double worst = 0.0;
+    for (int it = 0; it < 100; ++it) worst = std::max(worst, solver.iterate(50.0, 1.0));
+    EXPECT_LT(worst, 1e-12);
+  }
+}
+
 TEST(Wing3d, TheStripsAddUpToTheWingsLoadsAndTheRootMomentsToTheStrips) {
   mesh::GridSet grid = coarseGrid(true, 1u << 30);
   std::vector<FlowBlock> blocks;
