@@ -55,6 +55,15 @@ class TreeBuilder : public YAML::EventHandler {
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     auto it = anchors_.find(anchor);
     if (it == anchors_.end()) throw Error(locate(mark, label_).str() + ": error: unknown alias");
+    // Each alias copies its anchor's tree: bound what the copies add up to before making one
+    // (a dozen aliases of aliases double a few bytes into gigabytes).
+    expanded_ += anchor_size_.at(anchor);
+    if (expanded_ > kMaxYamlExpandedBytes)
+      throw Error(locate(mark, label_).str() +
+                  ": error: the aliases expand the document to more "
+                  "than " +
+                  std::to_string(kMaxYamlExpandedBytes) +
+                  " bytes (nodes and text); a workflow may have at most that");
     YamlNode node = it->second;
     node.where = locate(mark, label_);
     emit(std::move(node), 0);
@@ -105,7 +114,10 @@ class TreeBuilder : public YAML::EventHandler {
   }
 
   void emit(YamlNode node, YAML::anchor_t anchor) {
-    if (anchor != 0) anchors_[anchor] = node;
+    if (anchor != 0) {
+      anchors_[anchor] = node;
+      anchor_size_[anchor] = sizeOf(node);
+    }
     if (stack_.empty()) {
       root_ = std::move(node);
       root_set_ = true;
@@ -140,7 +152,18 @@ class TreeBuilder : public YAML::EventHandler {
   std::string label_;
   std::vector<std::string>& diagnostics_;
   std::vector<Frame> stack_;
+  // What a node costs once expanded: its scalars' text and kNodeBytes a node [bytes].
+  static std::size_t sizeOf(const YamlNode& n) {
+    std::size_t size = kNodeBytes + n.scalar.size();
+    for (const auto& item : n.items) size += sizeOf(item);
+    for (const auto& [k, v] : n.entries) size += sizeOf(k) + sizeOf(v);
+    return size;
+  }
+  static constexpr std::size_t kNodeBytes = 64;
+
   std::map<YAML::anchor_t, YamlNode> anchors_;
+  std::map<YAML::anchor_t, std::size_t> anchor_size_;
+  std::size_t expanded_ = 0;  // what the aliases have added [bytes]
   YamlNode root_;
   bool root_set_ = false;
 };

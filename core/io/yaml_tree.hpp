@@ -42,9 +42,13 @@ struct YamlEntry {
 // Limits that keep hostile input from costing unbounded time or memory.
 inline constexpr std::size_t kMaxYamlBytes = 4u << 20;
 inline constexpr std::size_t kMaxYamlDepth = 64;
+// What aliases may add to a document (each alias a copy of its anchor's tree, counted as its
+// scalars' text and 64 bytes a node): four times the largest text.
+inline constexpr std::size_t kMaxYamlExpandedBytes = 4 * kMaxYamlBytes;
 
 // Parses text (label names it in messages). Duplicate keys are appended to diagnostics; a
-// syntax error, a second document, too deep a nesting or too large a text throw gustwb::Error.
+// syntax error, a second document, too deep a nesting, too large a text or aliases that expand
+// it beyond kMaxYamlExpandedBytes throw gustwb::Error.
 YamlNode parseYaml(const std::string& text, const std::string& label,
                    std::vector<std::string>& diagnostics);
 YamlNode loadYamlFile(const std::filesystem::path& file, std::vector<std::string>& diagnostics);

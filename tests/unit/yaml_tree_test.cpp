@@ -1,4 +1,6 @@
 // The YAML tree: places of keys and values, duplicate keys, and limits on hostile input.
+#include <sstream>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -54,6 +56,26 @@ TEST(YamlTree, TooDeepANestingIsRefused) {
   for (int i = 0; i < 100; ++i) deep += "]";
   EXPECT_THAT([&] { test::parse(deep); },
               ThrowsMessage<Error>(HasSubstr("nesting deeper than 64 levels")));
+}
+
+TEST(YamlTree, AliasesAreCopiesAndTheirExpansionIsBounded) {
+  const io::YamlNode ok = test::parse("d: &d {mach: 0.8}\na: *d\nb: [*d, *d]\n");
+  ASSERT_NE(ok.find("b"), nullptr);
+  EXPECT_EQ(ok.find("b")->items.at(1).find("mach")->scalar, "0.8");
+  // Twelve levels of ten aliases: 10^13 scalars were it expanded; refused at the alias that
+  // crosses the bound, with its place: a5's second (a4 is 7.4 MB expanded, and the aliases
+  // before it had added 8.2 MB).
+  std::ostringstream bomb;
+  bomb << "a0: &a0 [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
+  for (int n = 1; n <= 12; ++n) {
+    bomb << "a" << n << ": &a" << n << " [";
+    for (int m = 0; m < 10; ++m) bomb << (m ? ", *a" : "*a") << n - 1;
+    bomb << "]\n";
+  }
+  EXPECT_THAT([&] { test::parse(bomb.str()); },
+              ThrowsMessage<Error>(AllOf(HasSubstr("test.yaml:6:15:"),
+                                         HasSubstr("the aliases expand the document to more "
+                                                   "than 16777216 bytes"))));
 }
 
 TEST(YamlTree, ASecondDocumentIsRefusedWhereItStarts) {
