@@ -80,6 +80,7 @@ add_library(gustwb_core SHARED
   flow/multigrid.cpp
   flow/unsteady_solver.cpp
   plugin/registry.cpp
+  plugin/elf_image.cpp
   atmosphere/isa.cpp
   dynamics/modal_integrator.cpp
   dynamics/modal_projection.cpp

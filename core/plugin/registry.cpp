@@ -1,5 +1,7 @@
 #include "plugin/registry.hpp"
 
+#include "plugin/elf_image.hpp"
+
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -106,6 +108,7 @@ void PluginRegistry::addLibrary(const GustwbPluginInfo* info, const std::string&
 
 void PluginRegistry::loadFile(const std::filesystem::path& file) {
   const std::string label = file.string();
+  checkElfImage(file);  // a damaged file would crash the dynamic loader
   dlerror();
   void* handle = dlopen(label.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) {
@@ -138,7 +141,8 @@ void PluginRegistry::loadFolders(const std::vector<std::filesystem::path>& folde
     folders_.push_back(folder);
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec)) {
-      spdlog::debug("plugin folder {} does not exist", folder.string());
+      spdlog::warn("plugin folder {} does not exist (or is not a folder): nothing loaded from it",
+                   folder.string());
       continue;
     }
     spdlog::debug("searching plugin folder {}", folder.string());

@@ -2,12 +2,17 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
 #include "expected_plugins.hpp"
 #include "support/test_support.hpp"
 
 namespace gustwb {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
 using ::testing::ThrowsMessage;
@@ -105,6 +110,38 @@ TEST(PluginLoader, UnknownNameListsTheRegisteredNamesAndTheFoldersSearched) {
                   folder.string() +
                   ", /nonexistent/plugins (add folders with GUSTWB_PLUGIN_PATH or plugins.paths "
                   "in the workflow)."));
+}
+
+TEST(PluginLoader, ATruncatedLibraryIsRefusedBeforeTheDynamicLoaderTouchesIt) {
+  // A real plugin cut to half its length (a copy interrupted, a full disk): dlopen would map its
+  // segments and die of SIGBUS; the ELF check names the file and the segment beyond its end.
+  const test::TempDir dir;
+  const std::string whole = fixture("no_entry");
+  const auto size = std::filesystem::file_size(whole);
+  const std::filesystem::path cut = dir.path() / "libgustwb_cut.so";
+  {
+    std::ifstream in(whole, std::ios::binary);
+    std::vector<char> bytes(size / 2);
+    in.read(bytes.data(), std::streamsize(bytes.size()));
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), std::streamsize(bytes.size()));
+  }
+  PluginRegistry r;
+  EXPECT_THAT(
+      [&] { r.loadFolders({dir.path()}); },
+      ThrowsMessage<Error>(AllOf(StartsWith("cannot load plugin library '" + cut.string() +
+                                            "': damaged or "
+                                            "truncated: its "),
+                                 HasSubstr("beyond its " + std::to_string(size / 2) + " bytes"))));
+  // Shorter than an ELF header.
+  std::ofstream(cut, std::ios::binary | std::ios::trunc)
+      .write(
+          "\x7f"
+          "ELF",
+          4);
+  EXPECT_THAT([&] { PluginRegistry().loadFile(cut); },
+              ThrowsMessage<Error>("cannot load plugin library '" + cut.string() +
+                                   "': not a shared library: 4 bytes, shorter than an ELF "
+                                   "header"));
 }
 
 TEST(PluginLoader, ABrokenLibraryOnTheSearchPathIsAHardError) {
