@@ -8,6 +8,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -57,6 +58,7 @@ HeadlessDisplay::HeadlessDisplay() {
     reason_ = fmt::format("no images: cannot start Xvfb: pipe: {}", std::strerror(errno));
     return;
   }
+  const pid_t parent = ::getpid();
   const pid_t pid = ::fork();
   if (pid < 0) {
     reason_ = fmt::format("no images: cannot start Xvfb: fork: {}", std::strerror(errno));
@@ -65,7 +67,11 @@ HeadlessDisplay::HeadlessDisplay() {
     return;
   }
   if (pid == 0) {
-    // The child: Xvfb writes the display number it took to fds[1] once it is ready.
+    // The child: Xvfb writes the display number it took to fds[1] once it is ready. It dies with
+    // gustwb however gustwb dies (SIGKILL too: the parent-death signal), and if gustwb died
+    // before this line, at once.
+    ::prctl(PR_SET_PDEATHSIG, SIGTERM);
+    if (::getppid() != parent) ::_exit(127);
     ::close(fds[0]);
     ::fcntl(fds[1], F_SETFD, 0);  // keep it across exec
     const int null = ::open("/dev/null", O_RDWR);

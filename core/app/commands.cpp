@@ -1,5 +1,8 @@
 #include "app/commands.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
@@ -7,6 +10,7 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/dist_sink.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
@@ -45,8 +49,9 @@ struct RunLog {
     log->set_level(spdlog::level::debug);
     log->flush_on(spdlog::level::info);
   }
-  void addFile(const std::filesystem::path& file) {
-    auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), true);
+  // truncate: a new run's log; a resumed run appends to the first part's.
+  void addFile(const std::filesystem::path& file, bool truncate = true) {
+    auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), truncate);
     sink->set_level(spdlog::level::debug);
     sink->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%n] [%l] %v");
     sinks->add_sink(sink);
@@ -70,12 +75,22 @@ std::string describeDefault(const ParamSpec& spec) {
 
 namespace {
 
-// SIGINT and SIGTERM: the first asks the run to stop after the current step (with a
-// checkpoint); a second stops at once.
+// SIGINT, SIGTERM and SIGHUP (a dropped ssh session): the first asks the run to stop after the
+// current step (with a checkpoint); a second stops at once, saying so on the console and in the
+// log (write(2) to a descriptor of the log opened for this: a handler may not use the logger).
 std::atomic<bool> g_stop{false};
+std::atomic<int> g_log_fd{-1};
 
 extern "C" void onStopSignal(int) {
-  if (g_stop.exchange(true)) std::_Exit(kExitSignal);
+  if (!g_stop.exchange(true)) return;
+  static const char kMessage[] =
+      "error a second stop signal: gustwb stops at once, without a checkpoint of this step (the "
+      "last one written stands)\n";
+  if (::write(STDERR_FILENO, kMessage, sizeof kMessage - 1) < 0) {
+  }
+  if (const int fd = g_log_fd.load(); fd >= 0 && ::write(fd, kMessage, sizeof kMessage - 1) < 0) {
+  }
+  std::_Exit(kExitSignal);
 }
 
 }  // namespace
@@ -113,17 +128,27 @@ int run(const RunOptions& options) {
         resume ? dir
                : std::filesystem::absolute(
                      options.output.value_or(std::filesystem::path("runs") / wf.case_name));
+    RunDirectoryLock lock;
+    std::vector<std::string> kept;
+    if (resume) lock = RunDirectoryLock(dir);  // not into a run that is still going
     CaseModels models = buildModels(wf, registry, run_log.log, planned);
     if (!resume) {
-      dir = prepareRunDirectory(planned, options.force);
+      PreparedRunDirectory prepared = prepareRunDirectory(planned, options.force);
+      dir = prepared.path;
+      lock = std::move(prepared.lock);
+      kept = std::move(prepared.kept);
       std::ofstream out(dir / kResolvedWorkflowFile);
       out << resolved;
       if (!out) throw Error((dir / kResolvedWorkflowFile).string() + ": write failed");
     }
-    run_log.addFile(dir / kLogFile);
+    run_log.addFile(dir / kLogFile, !resume);
     const auto& log = run_log.log;
+    if (resume) log->info("==================== resumed ====================");
     log->info("gustwb {} case '{}' from {}", "0.1.0", wf.case_name, wf.file.string());
     log->info("run directory {}", dir.string());
+    if (!kept.empty())
+      log->warn("--force cleared only gustwb's own outputs; kept what it did not write: {}",
+                fmt::join(kept, ", "));
     if (resume)
       log->info("resuming from checkpoint step {} (t = {:.4f} c/V)", resume->step, resume->time);
     for (const auto* selection : {&wf.aerodynamics, &wf.structure, &wf.gust}) {
@@ -133,8 +158,10 @@ int run(const RunOptions& options) {
                 e.file);
     }
     g_stop = false;
+    g_log_fd = ::open((dir / kLogFile).c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
+    std::signal(SIGHUP, onStopSignal);
     render::RunRenderer renderer(wf, dir, log,
                                  resume ? std::optional<long long>(resume->step) : std::nullopt);
     RunControl control;

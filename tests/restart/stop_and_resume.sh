@@ -1,17 +1,18 @@
 #!/usr/bin/env bash
 # Stop a coupled run with SIGTERM part-way, resume it, and compare its history and subiteration
 # log with those of a run that went through: they must be the same bytes. The stop must be
-# clean (exit status 3, a checkpoint named in the log).
+# clean (exit status 3, a checkpoint named in the log), the log of both parts kept. Then the
+# other ways a run is stopped: two signals, SIGHUP, a second run into a live one, SIGKILL.
 #
 #   stop_and_resume.sh GUSTWB WORKFLOW WORKDIR
 set -u
 gustwb=$1 workflow=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 
-# start_and_wait NAME ROWS: start a run into $work/NAME in the background (its pid in $pid) and
-# wait until its history has ROWS lines.
+# start_and_wait NAME ROWS [OPTION...]: start a run into $work/NAME in the background (its pid in
+# $pid) and wait until its history has ROWS lines.
 start_and_wait() {
-  "$gustwb" run "$workflow" --output "$work/$1" --force > "$work/$1.log" 2>&1 &
+  "$gustwb" run "$workflow" --output "$work/$1" --force "${@:3}" > "$work/$1.log" 2>&1 &
   pid=$!
   for _ in $(seq 1 600); do
     rows=$(wc -l < "$work/$1/history.csv" 2> /dev/null || echo 0)
@@ -35,6 +36,11 @@ steps=$(wc -l < "$work/stopped/history.csv")
 "$gustwb" run "$workflow" --resume "$work/stopped" > "$work/resumed.log" 2>&1 ||
   { echo "the resumed run failed"; cat "$work/resumed.log"; exit 1; }
 grep -q "resuming from checkpoint" "$work/resumed.log" || { echo "did not resume"; exit 1; }
+# The resumed part's log follows the first part's in gustwb.log, after a marked boundary.
+[ "$(grep -c "run directory" "$work/stopped/gustwb.log")" -eq 2 ] &&
+  grep -q "=== resumed ===" "$work/stopped/gustwb.log" &&
+  grep -q "stopped by a signal after step" "$work/stopped/gustwb.log" ||
+  { echo "gustwb.log lost its first part on resume"; cat "$work/stopped/gustwb.log"; exit 1; }
 for f in history.csv subiterations.csv fields/volume.pvd fields/wall.pvd fields/wall_000400.vtp \
   fields/volume_000400/naca0012.vts; do
   cmp "$work/through/$f" "$work/stopped/$f" ||
@@ -51,4 +57,32 @@ status=$?
 if grep -q "stopped by a signal after step" "$work/twice.log"; then
   echo "the second signal did not stop the run at once"; exit 1
 fi
-echo "stopped after $((steps - 2)) steps (exit 3), resumed: history.csv, subiterations.csv and the field series identical; a second signal stops at once"
+grep -q "a second stop signal: gustwb stops at once" "$work/twice.log" &&
+  grep -q "a second stop signal: gustwb stops at once" "$work/twice/gustwb.log" ||
+  { echo "the second signal left no word on the console or in the log"; exit 1; }
+
+# SIGHUP (a dropped ssh session) stops like SIGTERM: after the step, with a checkpoint.
+start_and_wait hangup 12
+kill -HUP "$pid"
+wait "$pid"
+status=$?
+[ "$status" -eq 3 ] && grep -q "stopped by a signal after step" "$work/hangup.log" ||
+  { echo "SIGHUP: exit $status, or no clean stop"; cat "$work/hangup.log"; exit 1; }
+
+# A live run's directory is locked: a second run with --force into it is refused (exit 1) and
+# takes nothing away; SIGKILL of the run takes its private display server with it.
+start_and_wait live 12 --set output.images=true
+if "$gustwb" run "$workflow" --output "$work/live" --force > "$work/second.log" 2>&1; then
+  echo "a second run got into a live run's directory"; exit 1
+fi
+grep -q "is in use by a running gustwb (pid $pid)" "$work/second.log" ||
+  { echo "no lock message"; cat "$work/second.log"; exit 1; }
+xvfb=$(sed -n 's/.*a private Xvfb on :[0-9]* (pid \([0-9]*\)).*/\1/p' "$work/live.log")
+kill -KILL "$pid"
+wait "$pid" 2> /dev/null
+if [ -n "$xvfb" ]; then
+  for _ in $(seq 1 50); do kill -0 "$xvfb" 2> /dev/null || break; sleep 0.1; done
+  if kill -0 "$xvfb" 2> /dev/null; then echo "Xvfb $xvfb outlived a SIGKILLed gustwb"; exit 1; fi
+fi
+[ -f "$work/live/history.csv" ] || { echo "the refused run removed the live run's history"; exit 1; }
+echo "stopped after $((steps - 2)) steps (exit 3), resumed: history.csv, subiterations.csv and the field series identical, the log appended; a second signal stops at once and says so; SIGHUP stops cleanly; a live run's directory is locked${xvfb:+; its Xvfb died with it}"

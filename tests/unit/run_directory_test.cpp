@@ -1,3 +1,8 @@
+// The run directory: created, refused without --force, cleared with it of gustwb's own outputs
+// only, never cleared when it is not a run, and locked while a run owns it.
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <fstream>
 
 #include <gmock/gmock.h>
@@ -9,24 +14,36 @@
 namespace gustwb {
 namespace {
 
+using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
 TEST(RunDirectory, ANewOneIsCreated) {
   test::TempDir dir;
   const auto run = prepareRunDirectory(dir.path() / "runs" / "case", false);
-  EXPECT_TRUE(std::filesystem::is_directory(run));
+  EXPECT_TRUE(std::filesystem::is_directory(run.path));
+  EXPECT_TRUE(run.kept.empty());
 }
 
 TEST(RunDirectory, AnExistingRunIsRefusedWithoutForceAndClearedWithIt) {
   test::TempDir dir;
-  const auto run = prepareRunDirectory(dir.path() / "case", false);
+  std::filesystem::path run;
+  {
+    const auto first = prepareRunDirectory(dir.path() / "case", false);
+    run = first.path;
+  }
   std::ofstream(run / kResolvedWorkflowFile) << "case: x\n";
   std::ofstream(run / kHistoryFile) << "step\n";
+  std::filesystem::create_directories(run / "checkpoints");
+  std::ofstream(run / "checkpoints" / "step_0000000001.ckpt") << "x";
+  std::ofstream(run / "history_quasi_steady.csv") << "step\n";
   EXPECT_THAT([&] { prepareRunDirectory(run, false); },
               ThrowsMessage<Error>(HasSubstr("exists already; use --force to replace it")));
-  prepareRunDirectory(run, true);
+  const auto again = prepareRunDirectory(run, true);
   EXPECT_FALSE(std::filesystem::exists(run / kHistoryFile));
+  EXPECT_FALSE(std::filesystem::exists(run / "checkpoints"));
+  EXPECT_FALSE(std::filesystem::exists(run / "history_quasi_steady.csv"));
+  EXPECT_TRUE(again.kept.empty());
 }
 
 TEST(RunDirectory, ForceNeverClearsAFolderThatIsNotARun) {
@@ -35,6 +52,66 @@ TEST(RunDirectory, ForceNeverClearsAFolderThatIsNotARun) {
   EXPECT_THAT([&] { prepareRunDirectory(dir.path(), true); },
               ThrowsMessage<Error>(HasSubstr("it is not a gustwb run, so --force will not clear")));
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "thesis.tex"));
+}
+
+TEST(RunDirectory, ForceRemovesOnlyWhatGustwbWrites) {
+  // A user's folder that merely holds a workflow.resolved.yaml (the case): the user's
+  // files and folders stay, named in `kept`.
+  test::TempDir dir;
+  std::ofstream(dir.path() / kResolvedWorkflowFile) << "case: x\n";
+  std::ofstream(dir.path() / kLogFile) << "old log\n";
+  std::ofstream(dir.path() / "thesis.tex") << "precious\n";
+  std::filesystem::create_directories(dir.path() / "data");
+  std::ofstream(dir.path() / "history.csv.bak") << "mine\n";
+  const auto run = prepareRunDirectory(dir.path(), true);
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / kResolvedWorkflowFile));
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / kLogFile));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "thesis.tex"));
+  EXPECT_TRUE(std::filesystem::is_directory(dir.path() / "data"));
+  EXPECT_THAT(run.kept, ElementsAre("data", "history.csv.bak", "thesis.tex"));
+  EXPECT_TRUE(isRunOutput("history_cfd.csv"));
+  EXPECT_FALSE(isRunOutput("history_.csv"));
+  EXPECT_FALSE(isRunOutput("notes.csv"));
+}
+
+TEST(RunDirectory, ALiveRunsDirectoryIsLockedAgainstASecondRun) {
+  test::TempDir dir;
+  const auto run = prepareRunDirectory(dir.path() / "case", false);
+  std::ofstream(run.path / kResolvedWorkflowFile) << "case: x\n";
+  std::ofstream(run.path / kHistoryFile) << "step\n";
+  // Another process (flock is per open file: a second open in this one would conflict too, but
+  // a run is another process): --force into it is refused, nothing removed, and its message
+  // names this process.
+  const pid_t child = ::fork();
+  if (child == 0) {
+    int status = 3;
+    try {
+      prepareRunDirectory(run.path, true);
+      status = 1;
+    } catch (const Error& e) {
+      status = std::string(e.what()).find("is in use by a running gustwb (pid " +
+                                          std::to_string(::getppid())) != std::string::npos
+                   ? 0
+                   : 2;
+    }
+    ::_exit(status);
+  }
+  int status = -1;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: the second run got in; 2: another message";
+  EXPECT_TRUE(std::filesystem::exists(run.path / kHistoryFile));
+}
+
+TEST(RunDirectory, TheLockGoesWithTheRun) {
+  test::TempDir dir;
+  std::filesystem::path path;
+  {
+    const auto run = prepareRunDirectory(dir.path() / "case", false);
+    path = run.path;
+    std::ofstream(path / kResolvedWorkflowFile) << "case: x\n";
+  }
+  EXPECT_NO_THROW(prepareRunDirectory(path, true));
 }
 
 }  // namespace
