@@ -89,6 +89,7 @@ add_library(gustwb_core SHARED
   aero/builtins.cpp
   case/workflow.cpp
   coupling/time_loop.cpp
+  coupling/gust_in_time.cpp
   coupling/coupled_run.cpp)
 add_library(gustwb::core ALIAS gustwb_core)
 target_include_directories(gustwb_core

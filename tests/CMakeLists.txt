@@ -280,6 +280,14 @@ add_test(NAME cli.flow_guard_stops_the_run
                  --output ${CMAKE_CURRENT_BINARY_DIR}/runs/flow_guard --force)
 set_tests_properties(cli.flow_guard_stops_the_run PROPERTIES
   PASS_REGULAR_EXPRESSION "step 1 \\(t = 0.5[0-9]* c/V\\), subiteration 1: flow solver: block 'naca0012' cell \\([0-9]+, [0-9]+, 1\\) has density [-0-9.e]+ and pressure -[0-9.e]+: the solution has diverged there.*its last checkpoint is step 0")
+# A time step that strides over a 1-cos gust is refused before the run, at time.dt (exit 1).
+add_test(NAME cli.gust_between_steps_is_refused
+         COMMAND ${CMAKE_COMMAND} -DGUSTWB=$<TARGET_FILE:gustwb>
+                 -DWORKFLOW=${CMAKE_CURRENT_SOURCE_DIR}/errors/run_gust_between_steps.yaml
+                 -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/runs/gust_between_steps -DEXPECTED_STATUS=1
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_expect_status.cmake)
+set_tests_properties(cli.gust_between_steps_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "run_gust_between_steps.yaml:[0-9]+:[0-9]+: error: time.dt: the gust 'one_minus_cosine' \\(25 c long, s = -3 to 22 c\\) is crossed in 2.5 steps of dt = 10 c/V: too few to see it[^\n]*dt <= 1.25 c/V")
 add_test(NAME cli.bad_input_exits_1 COMMAND gustwb check ${CMAKE_CURRENT_SOURCE_DIR}/errors/unknown_key.yaml)
 set_tests_properties(cli.bad_input_exits_1 PROPERTIES WILL_FAIL TRUE)
 

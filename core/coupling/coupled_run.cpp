@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "coupling/gust_in_time.hpp"
 #include "coupling/time_loop.hpp"
 #include "io/history_writer.hpp"
 #include "io/run_directory.hpp"
@@ -78,9 +79,10 @@ CaseModels buildModels(const Workflow& wf, const PluginRegistry& registry,
                        const std::filesystem::path& output_dir) {
   CaseModels models;
   const AircraftGeometry* geometry = wf.geometry.present ? &wf.geometry.geometry : nullptr;
-  if (wf.gust.entry)
+  if (wf.gust.entry) {
     models.gust = make<GustProfile>(registry, wf.gust, wf.reference, geometry, log, output_dir);
-  else
+    checkGustInTime(models.gust->extent(), wf.gust.entry->name, wf, log);
+  } else
     models.gust = std::make_unique<NoGust>();
   if (wf.structure.entry)
     models.structure =
