@@ -257,6 +257,16 @@ set_tests_properties(restart.cruise_first PROPERTIES FIXTURES_SETUP cruise_file)
 set_tests_properties(restart.cruise_restart PROPERTIES FIXTURES_REQUIRED cruise_file
                      FIXTURES_SETUP restarted PASS_REGULAR_EXPRESSION "cruise from .*cruise.flow")
 set_tests_properties(restart.histories_are_identical PROPERTIES FIXTURES_REQUIRED "cruise_file;restarted")
+# The same cruise into a case at another Mach number: refused before the run (exit 1), naming
+# both flight conditions.
+add_test(NAME restart.cruise_of_another_flight_condition_is_refused
+         COMMAND ${CMAKE_COMMAND} -DGUSTWB=$<TARGET_FILE:gustwb>
+                 -DWORKFLOW=${CMAKE_CURRENT_BINARY_DIR}/restart/cruise_restart.yaml
+                 -DOUTPUT=${RESTART_RUNS}/cruise_other_mach -DSET=reference.mach=0.6
+                 -DEXPECTED_STATUS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_expect_status.cmake)
+set_tests_properties(restart.cruise_of_another_flight_condition_is_refused PROPERTIES
+  FIXTURES_REQUIRED cruise_file
+  PASS_REGULAR_EXPRESSION "error: aerodynamics.initial_solution: .*cruise.flow was computed at M 0.5, alpha [0-9.]+ deg, inviscid, but this case is at M 0.6, alpha [0-9.]+ deg, inviscid")
 # SIGTERM part-way through a coupled run, then --resume: the same history bytes as a run that
 # went through.
 add_test(NAME restart.stop_and_resume

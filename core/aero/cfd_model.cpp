@@ -390,7 +390,34 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   solver_->setImplicitLines(p.string("implicit_lines") == "wall_normal");
   pseudo_cfl_ = p.real("subiteration_cfl");
   frozen_flow_ = p.boolean("frozen_flow");
-  if (p.has("initial_solution")) initial_solution_ = p.string("initial_solution");
+  if (p.has("initial_solution")) {
+    // A cruise of another grid or flight condition is refused here, as bad input, before the
+    // run (issue 21: an M 0.8 cruise was taken into an M 0.5 case without a word).
+    initial_solution_ = p.string("initial_solution");
+    std::optional<io::FlowCondition> was;
+    try {
+      was = io::readFlowCondition(initial_solution_, solver_->blocks());
+    } catch (const Error& e) {
+      p.fail("initial_solution", e.what());
+    }
+    const io::FlowCondition now = flowCondition();
+    auto describe = [](const io::FlowCondition& c) {
+      return fmt::format("M {:.6g}, alpha {:.6g} deg, {}", c.mach, c.alpha_rad * 180.0 / M_PI,
+                         c.reynolds > 0.0 ? fmt::format("Re {:.6g}", c.reynolds) : "inviscid");
+    };
+    auto differs = [](double a, double b) { return std::abs(a - b) > 1e-9 * (1.0 + std::abs(b)); };
+    if (!was)
+      context_.log->warn(
+          "initial_solution {} was written before gustwb stored the flight condition with a "
+          "solution: it cannot be checked against this case's ({})",
+          initial_solution_.string(), describe(now));
+    else if (differs(was->mach, now.mach) || differs(was->alpha_rad, now.alpha_rad) ||
+             differs(was->reynolds, now.reynolds))
+      p.fail("initial_solution",
+             fmt::format("{} was computed at {}, but this case is at {}: a cruise of another "
+                         "flight condition (compute this one's, or drop initial_solution)",
+                         initial_solution_.string(), describe(*was), describe(now)));
+  }
   subiteration_damping_ = p.real("subiteration_damping");
   steady_.multigrid_cycle_index = p.string("multigrid_cycle") == "W" ? 2 : 1;
   steady_.multigrid_damping = p.real("multigrid_damping");
@@ -551,6 +578,10 @@ mesh::RigidMotion CfdModel::rigidMotion(std::span<const double> q, double t) con
   return r;
 }
 
+io::FlowCondition CfdModel::flowCondition() const {
+  return {reference_.mach, reference_.alpha_rad, solver_->viscous() ? reference_.reynolds() : 0.0};
+}
+
 void CfdModel::initialize() {
   if (!context_.output_dir.empty())
     std::ofstream(context_.output_dir / "grid_quality.txt") << quality_report_;
@@ -569,7 +600,7 @@ void CfdModel::initialize() {
     steadyCruise();
   }
   if (!context_.output_dir.empty())
-    io::writeFlowSolution(context_.output_dir / "cruise.flow", solver_->blocks());
+    io::writeFlowSolution(context_.output_dir / "cruise.flow", solver_->blocks(), flowCondition());
   finishCruise();
 }
 

@@ -29,6 +29,7 @@
 #include "gustwb/aerodynamic_model.hpp"
 #include "gustwb/modal_projection.hpp"
 #include "gustwb/turbulence_model.hpp"
+#include "io/flow_solution.hpp"
 #include "mesh/mesh_motion.hpp"
 
 namespace gustwb {
@@ -84,6 +85,8 @@ class CfdModel final : public AerodynamicModel {
   // The wing's walls, for the span loads, root moments and cuts: the faces of the component
   // "wing" when the grid names one (a wing-body's body left out), else every wall.
   flow::WallSelection wing_walls_;
+  // The flight condition of this case's flow, stored with and checked against a flow solution.
+  io::FlowCondition flowCondition() const;
   std::unique_ptr<geometry::WingSurface> wing_;           // the geometry section's wing, or null
   Eigen::Vector3d root_point_ = Eigen::Vector3d::Zero();  // root moments' axes [c]
   std::vector<double> section_eta_{0.2, 0.4, 0.6, 0.8, 0.9, 0.95};

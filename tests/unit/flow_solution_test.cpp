@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "flow/lusgs.hpp"
+#include "io/byte_stream.hpp"
 #include "io/flow_solution.hpp"
 #include "mesh/naca_c_grid.hpp"
 #include "support/test_support.hpp"
@@ -14,6 +15,8 @@ namespace gustwb::io {
 namespace {
 
 using ::testing::HasSubstr;
+
+constexpr FlowCondition kCondition{0.8, 0.0218166, 0.0};  // M 0.8, 1.25 deg, inviscid
 
 std::vector<flow::FlowBlock> blocks(std::size_t around = 33) {
   mesh::NacaCGridSettings n;
@@ -57,7 +60,7 @@ TEST(FlowSolution, TheConservedStateComesBackBitForBit) {
   test::TempDir dir;
   const auto file = dir.path() / "cruise.flow";
   const auto written = blocks();
-  writeFlowSolution(file, written);
+  writeFlowSolution(file, written, kCondition);
   auto read = blocks();
   for (auto& v : read[0].Q.v) std::fill(v.begin(), v.end(), 0.0);
   readFlowSolution(file, read, 1.4);
@@ -77,7 +80,7 @@ TEST(FlowSolution, TheConservedStateComesBackBitForBit) {
 TEST(FlowSolution, AFlippedByteIsACorruptFile) {
   test::TempDir dir;
   const auto file = dir.path() / "cruise.flow";
-  writeFlowSolution(file, blocks());
+  writeFlowSolution(file, blocks(), kCondition);
   std::string bytes = slurp(file);
   bytes[bytes.size() / 2] ^= 0x10;
   spit(file, bytes);
@@ -87,7 +90,7 @@ TEST(FlowSolution, AFlippedByteIsACorruptFile) {
 TEST(FlowSolution, ATruncatedFileIsRefusedWithItsSize) {
   test::TempDir dir;
   const auto file = dir.path() / "cruise.flow";
-  writeFlowSolution(file, blocks());
+  writeFlowSolution(file, blocks(), kCondition);
   const std::string bytes = slurp(file);
   spit(file, bytes.substr(0, bytes.size() - 100));
   EXPECT_THAT(errorOf(file, blocks()), HasSubstr("truncated"));
@@ -96,7 +99,7 @@ TEST(FlowSolution, ATruncatedFileIsRefusedWithItsSize) {
 TEST(FlowSolution, ASolutionOfAnotherGridIsRefused) {
   test::TempDir dir;
   const auto file = dir.path() / "cruise.flow";
-  writeFlowSolution(file, blocks(33));
+  writeFlowSolution(file, blocks(33), kCondition);
   EXPECT_THAT(errorOf(file, blocks(65)), HasSubstr("the solution is of another grid"));
 }
 
@@ -113,10 +116,33 @@ TEST(FlowSolution, AStateThatIsNoFlowIsRefusedWithTheCell) {
   const auto file = dir.path() / "cruise.flow";
   auto bad = blocks();
   bad[0].Q.v[0][std::size_t(bad[0].index(0, 3, 2))] = -1.0;  // a negative density, checksum fine
-  writeFlowSolution(file, bad);
+  writeFlowSolution(file, bad, kCondition);
   const std::string message = errorOf(file, blocks());
   EXPECT_THAT(message, HasSubstr("not a flow"));
   EXPECT_THAT(message, HasSubstr("cell (1, 4, 3)"));
+}
+
+TEST(FlowSolution, TheFlightConditionIsStoredAndAVersion1FileHasNone) {
+  test::TempDir dir;
+  const auto file = dir.path() / "cruise.flow";
+  writeFlowSolution(file, blocks(), {0.5, 0.01, 6.5e6});
+  const auto c = readFlowCondition(file, blocks());
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->mach, 0.5);
+  EXPECT_EQ(c->alpha_rad, 0.01);
+  EXPECT_EQ(c->reynolds, 6.5e6);
+  // Version 1: the same without the condition (and its own checksum), still read.
+  std::string bytes = slurp(file);
+  std::string v1 = "gustwb-flow 1\n";
+  v1.resize(16, '\0');
+  v1 += bytes.substr(16 + 24, bytes.size() - 16 - 24 - 8);
+  const std::uint64_t hash = fnv1a(v1);
+  v1.append(reinterpret_cast<const char*>(&hash), 8);
+  spit(file, v1);
+  EXPECT_FALSE(readFlowCondition(file, blocks()).has_value());
+  std::vector<flow::FlowBlock> into = blocks();
+  readFlowSolution(file, into, 1.4);
+  EXPECT_EQ(into[0].Q.v[4], blocks()[0].Q.v[4]);
 }
 
 }  // namespace
