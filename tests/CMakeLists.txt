@@ -298,6 +298,14 @@ add_test(NAME cli.gust_between_steps_is_refused
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_expect_status.cmake)
 set_tests_properties(cli.gust_between_steps_is_refused PROPERTIES
   PASS_REGULAR_EXPRESSION "run_gust_between_steps.yaml:[0-9]+:[0-9]+: error: time.dt: the gust 'one_minus_cosine' \\(25 c long, s = -3 to 22 c\\) is crossed in 2.5 steps of dt = 10 c/V: too few to see it[^\n]*dt <= 1.25 c/V")
+# An output that cannot be written is its own exit status, 4 (here the run directory itself).
+add_test(NAME cli.write_failure_exits_4
+         COMMAND ${CMAKE_COMMAND} -DGUSTWB=$<TARGET_FILE:gustwb>
+                 -DWORKFLOW=${PROJECT_SOURCE_DIR}/workflows/sst_quasi_steady_1mcos.yaml
+                 -DOUTPUT=/dev/full/run -DEXPECTED_STATUS=4
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_expect_status.cmake)
+set_tests_properties(cli.write_failure_exits_4 PROPERTIES
+  PASS_REGULAR_EXPRESSION "cannot create run directory /dev/full/run")
 add_test(NAME cli.bad_input_exits_1 COMMAND gustwb check ${CMAKE_CURRENT_SOURCE_DIR}/errors/unknown_key.yaml)
 set_tests_properties(cli.bad_input_exits_1 PROPERTIES WILL_FAIL TRUE)
 

@@ -21,6 +21,7 @@
 #include "io/byte_stream.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_directory.hpp"
+#include "io/write_error.hpp"
 #include "params/suggest.hpp"
 #include "plugin/registry.hpp"
 #include "render/run_renderer.hpp"
@@ -139,7 +140,7 @@ int run(const RunOptions& options) {
       kept = std::move(prepared.kept);
       std::ofstream out(dir / kResolvedWorkflowFile);
       out << resolved;
-      if (!out) throw Error((dir / kResolvedWorkflowFile).string() + ": write failed");
+      if (!out) throw io::WriteError((dir / kResolvedWorkflowFile).string() + ": write failed");
     }
     run_log.addFile(dir / kLogFile, !resume);
     const auto& log = run_log.log;
@@ -178,6 +179,14 @@ int run(const RunOptions& options) {
       RunSummary summary;
       try {
         summary = runWorkflow(wf, models, aero, suffix, dir, log, how);
+      } catch (const io::WriteError& e) {
+        // The disk, not the numerics: what was written before stands.
+        for (const auto& d : e.diagnostics()) log->error("{}", d);
+        log->error(
+            "the run stopped: it could not write its output (exit {}); what it wrote "
+            "before is in {}",
+            kExitWriteFailed, dir.string());
+        return kExitWriteFailed;
       } catch (const Error& e) {
         // The run had started: what stops it now is the numerics (a diverged flow, a force
         // that is not finite) or the disk, not the input. Keep it in the log too.
@@ -214,6 +223,9 @@ int run(const RunOptions& options) {
     renderer.drawPlots(render::runLabel(wf));
     renderer.report();
     return kExitOk;
+  } catch (const io::WriteError& e) {
+    printError(e);
+    return kExitWriteFailed;
   } catch (const Error& e) {
     printError(e);
     return kExitBadInput;

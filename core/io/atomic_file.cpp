@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "gustwb/error.hpp"
+#include "io/write_error.hpp"
 
 namespace gustwb::io {
 
@@ -37,14 +38,14 @@ void writeFileAtomically(const std::filesystem::path& file, std::string_view byt
     out.flush();
     if (!out) {
       std::filesystem::remove(temporary, ec);
-      throw Error(fmt::format("{}: writing {} failed (disk full?)", temporary.string(), what));
+      throw WriteError(fmt::format("{}: writing {} failed (disk full?)", temporary.string(), what));
     }
   }
   fsyncPath(temporary, false);
   std::filesystem::rename(temporary, file, ec);
   if (ec) {
     std::filesystem::remove(temporary, ec);
-    throw Error(
+    throw WriteError(
         fmt::format("{}: cannot rename {} into place: {}", file.string(), what, ec.message()));
   }
   fsyncPath(dir, true);

@@ -11,6 +11,7 @@
 #include "gustwb/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/byte_stream.hpp"
+#include "io/write_error.hpp"
 
 namespace gustwb::io {
 
@@ -55,13 +56,13 @@ std::filesystem::path writeCheckpoint(const std::filesystem::path& run_dir, cons
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec)
-    throw Error(
+    throw WriteError(
         fmt::format("{}: cannot make the checkpoint folder: {}", dir.string(), ec.message()));
   const auto file = dir / fmt::format("step_{:010d}.ckpt", c.step);
   try {
     writeFileAtomically(file, bytes, "the checkpoint");
-  } catch (const Error& e) {
-    throw Error(std::string(e.what()) + "; the previous checkpoints are kept");
+  } catch (const WriteError& e) {
+    throw WriteError(std::string(e.what()) + "; the previous checkpoints are kept");
   }
   auto files = checkpointFiles(run_dir);
   for (std::size_t k = 0; k + std::size_t(std::max(keep, 1)) < files.size(); ++k)

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "gustwb/error.hpp"
+#include "io/write_error.hpp"
 
 namespace gustwb {
 
@@ -41,16 +42,18 @@ HistoryWriter::HistoryWriter(const std::filesystem::path& file, std::vector<std:
     if (kept.empty()) kept = header;
     out_ = std::fopen(file.c_str(), "w");
     if (!out_)
-      throw Error(file.string() + ": cannot be written: " + std::string(std::strerror(errno)));
+      throw io::WriteError(file.string() +
+                           ": cannot be written: " + std::string(std::strerror(errno)));
     if (std::fputs(kept.c_str(), out_) < 0 || std::fflush(out_) != 0)
-      throw Error(file.string() + ": write failed: " + std::string(std::strerror(errno)));
+      throw io::WriteError(file.string() + ": write failed: " + std::string(std::strerror(errno)));
     return;
   }
   out_ = std::fopen(file.c_str(), "w");
   if (!out_)
-    throw Error(file.string() + ": cannot be written: " + std::string(std::strerror(errno)));
+    throw io::WriteError(file.string() +
+                         ": cannot be written: " + std::string(std::strerror(errno)));
   if (std::fputs(header.c_str(), out_) < 0 || std::fflush(out_) != 0)
-    throw Error(file.string() + ": write failed: " + std::string(std::strerror(errno)));
+    throw io::WriteError(file.string() + ": write failed: " + std::string(std::strerror(errno)));
 }
 
 HistoryWriter::~HistoryWriter() {
@@ -68,7 +71,7 @@ void HistoryWriter::write(std::span<const double> row) {
   }
   line += '\n';
   if (std::fputs(line.c_str(), out_) < 0 || std::fflush(out_) != 0)
-    throw Error(file_.string() + ": write failed: " + std::string(std::strerror(errno)));
+    throw io::WriteError(file_.string() + ": write failed: " + std::string(std::strerror(errno)));
 }
 
 }  // namespace gustwb

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "gustwb/error.hpp"
+#include "io/write_error.hpp"
 
 namespace gustwb {
 
@@ -101,7 +102,8 @@ PreparedRunDirectory prepareRunDirectory(const std::filesystem::path& dir, bool 
     }
   }
   fs::create_directories(path, ec);
-  if (ec) throw Error("cannot create run directory " + path.string() + ": " + ec.message());
+  if (ec)
+    throw io::WriteError("cannot create run directory " + path.string() + ": " + ec.message());
   out.lock = RunDirectoryLock(path);
   return out;
 }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "io/history_writer.hpp"
+#include "io/write_error.hpp"
 #include "support/test_support.hpp"
 
 namespace gustwb {
@@ -38,14 +39,17 @@ TEST(HistoryWriter, ARowOfTheWrongWidthIsAnError) {
 }
 
 TEST(HistoryWriter, AnUnwritablePlaceIsAClearError) {
-  EXPECT_THAT([] { HistoryWriter("/nonexistent/folder/h.csv", {"a"}); },
-              ThrowsMessage<Error>(HasSubstr("/nonexistent/folder/h.csv: cannot be written")));
+  // A WriteError: the command line exits 4 (an I/O failure), not 2 (a numerical guard).
+  EXPECT_THAT(
+      [] { HistoryWriter("/nonexistent/folder/h.csv", {"a"}); },
+      ThrowsMessage<io::WriteError>(HasSubstr("/nonexistent/folder/h.csv: cannot be written")));
 }
 
 TEST(HistoryWriter, AFullDiskIsAClearError) {
   // /dev/full takes the open and refuses every write with ENOSPC, as a full disk does.
-  EXPECT_THAT([] { HistoryWriter("/dev/full", {"a"}); },
-              ThrowsMessage<Error>(HasSubstr("/dev/full: write failed: No space left on device")));
+  EXPECT_THAT(
+      [] { HistoryWriter("/dev/full", {"a"}); },
+      ThrowsMessage<io::WriteError>(HasSubstr("/dev/full: write failed: No space left on device")));
 }
 
 TEST(HistoryWriter, AResumedFileKeepsItsRowsUpToTheStepAndContinues) {
