@@ -8,6 +8,7 @@
 
 #include "coupling/gust_in_time.hpp"
 #include "coupling/time_loop.hpp"
+#include "io/history_table.hpp"
 #include "io/history_writer.hpp"
 #include "io/run_directory.hpp"
 
@@ -147,6 +148,17 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
       {"step", "subiterations", "residual first", "residual last", "orders"}, resume_after);
 
   RunSummary summary;
+  if (resume_after) {
+    // The summary is of the whole run: the peak so far is in the rows the history kept.
+    const io::HistoryTable before = io::HistoryTable::read(history.file());
+    const auto dn = before.column("dn [g]");
+    const auto t = before.column("t [c/V]");
+    for (std::size_t r = 0; r < dn.size(); ++r)
+      if (std::abs(dn[r]) > std::abs(summary.peak_dn)) {
+        summary.peak_dn = dn[r];
+        summary.peak_dn_time = t[r];
+      }
+  }
   std::vector<double> row;
   auto record = [&] {
     const auto q = loop.structure().q();

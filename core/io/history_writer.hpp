@@ -22,6 +22,7 @@ class HistoryWriter {
   HistoryWriter& operator=(const HistoryWriter&) = delete;
 
   const std::vector<std::string>& columns() const { return columns_; }
+  const std::filesystem::path& file() const { return file_; }
   void write(std::span<const double> row);
 
  private:

@@ -32,8 +32,14 @@ bool isRunOutput(const std::string& name) {
                                                               "plots"};
   if (name == "checkpoints" || name == kLockFile) return true;
   if (std::find(kNames.begin(), kNames.end(), name) != kNames.end()) return true;
-  return name.size() > 12 && name.rfind("history_", 0) == 0 &&
-         name.compare(name.size() - 4, 4, ".csv") == 0;
+  for (const std::string_view table : {"history", "subiterations"}) {
+    const std::string bare = std::string(table) + ".csv", prefix = std::string(table) + "_";
+    if (name == bare) return true;
+    if (name.size() > prefix.size() + 4 && name.rfind(prefix, 0) == 0 &&
+        name.compare(name.size() - 4, 4, ".csv") == 0)
+      return true;
+  }
+  return false;
 }
 
 RunDirectoryLock::RunDirectoryLock(const std::filesystem::path& dir) {

@@ -21,7 +21,8 @@ inline constexpr const char* kLogFile = "gustwb.log";
 inline constexpr const char* kLockFile = ".gustwb.lock";
 
 // Whether a top-level name in a run directory is one gustwb writes: the resolved workflow, the
-// log, history.csv and history_<model>.csv, the cfd model's convergence.csv, surface.csv,
+// log, history.csv and history_<model>.csv, subiterations.csv and subiterations_<model>.csv,
+// the cfd model's convergence.csv, surface.csv,
 // spanload.csv, sections.csv, sections_measured.csv, grid_quality.txt and cruise.flow, the
 // structure's modes.csv, and the folders fields/, images/, plots/ and checkpoints/.
 bool isRunOutput(const std::string& name);

@@ -24,7 +24,7 @@ start_and_wait() {
 "$gustwb" run "$workflow" --output "$work/through" --force > "$work/through.log" 2>&1 ||
   { echo "the uninterrupted run failed"; cat "$work/through.log"; exit 1; }
 
-start_and_wait stopped 32  # 30 steps in the history, then stop it
+start_and_wait stopped 122  # 120 steps in the history (past the peak dn at step 90), then stop it
 kill -TERM "$pid"
 wait "$pid"
 status=$?
@@ -36,6 +36,10 @@ steps=$(wc -l < "$work/stopped/history.csv")
 "$gustwb" run "$workflow" --resume "$work/stopped" > "$work/resumed.log" 2>&1 ||
   { echo "the resumed run failed"; cat "$work/resumed.log"; exit 1; }
 grep -q "resuming from checkpoint" "$work/resumed.log" || { echo "did not resume"; exit 1; }
+# The summary is of the whole run, both parts: the same peak as the run that went through.
+peak() { sed -n 's/.*done: .*peak dn = \(.*\)$/\1/p' "$1"; }
+[ -n "$(peak "$work/through.log")" ] && [ "$(peak "$work/through.log")" = "$(peak "$work/resumed.log")" ] ||
+  { echo "resumed summary: $(peak "$work/resumed.log"), the whole run's: $(peak "$work/through.log")"; exit 1; }
 # The resumed part's log follows the first part's in gustwb.log, after a marked boundary.
 [ "$(grep -c "run directory" "$work/stopped/gustwb.log")" -eq 2 ] &&
   grep -q "=== resumed ===" "$work/stopped/gustwb.log" &&
@@ -46,6 +50,16 @@ for f in history.csv subiterations.csv fields/volume.pvd fields/wall.pvd fields/
   cmp "$work/through/$f" "$work/stopped/$f" ||
     { echo "$f differs between the run that went through and the stopped and resumed one"; exit 1; }
 done
+
+# Everything a run writes is gustwb's own: --force into a finished run (with images and plots)
+# keeps nothing.
+"$gustwb" run "$workflow" --output "$work/through" --force --set output.images=true > "$work/again.log" 2>&1 ||
+  { echo "the run with images failed"; cat "$work/again.log"; exit 1; }
+"$gustwb" run "$workflow" --output "$work/through" --force > "$work/again.log" 2>&1 ||
+  { echo "the forced run failed"; cat "$work/again.log"; exit 1; }
+if grep -q "kept what it did not write" "$work/again.log"; then
+  echo "--force kept files a run wrote: $(grep "kept what" "$work/again.log")"; exit 1
+fi
 
 # Two signals back to back (SIGINT, SIGTERM): the second stops the run at once, without the step's end or a
 # checkpoint (still exit 3).
