@@ -16,8 +16,10 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "case/resume_compatibility.hpp"
 #include "case/workflow.hpp"
 #include "coupling/coupled_run.hpp"
+#include "io/atomic_file.hpp"
 #include "io/byte_stream.hpp"
 #include "io/checkpoint.hpp"
 #include "io/run_directory.hpp"
@@ -100,8 +102,6 @@ int run(const RunOptions& options) {
   try {
     PluginRegistry registry;
     registry.addBuiltins();
-    if (options.resume && !options.overrides.empty())
-      throw Error("--resume continues a run as it was resolved: give it without --set");
     const Workflow wf = loadWorkflow(options.workflow, registry, options.overrides);
     const std::string resolved = resolvedYaml(wf);
     RunLog run_log;
@@ -116,8 +116,21 @@ int run(const RunOptions& options) {
       if (!std::filesystem::exists(dir / kResolvedWorkflowFile))
         throw Error(fmt::format("--resume {}: not a gustwb run directory (it has no {})",
                                 dir.string(), kResolvedWorkflowFile));
+      // Only what does not change the past may differ (case/resume_compatibility.hpp): the
+      // number of steps and the output settings.
+      std::ifstream stored_file(dir / kResolvedWorkflowFile);
+      const std::string stored((std::istreambuf_iterator<char>(stored_file)),
+                               std::istreambuf_iterator<char>());
+      const std::vector<std::string> differ = pastDifferences(stored, resolved);
+      if (!differ.empty())
+        throw Error(fmt::format(
+            "--resume {}: the workflow differs from the run's ({}) in {} that shaped what was "
+            "computed: {}; a resume may change only time.steps and the output section",
+            dir.string(), (dir / kResolvedWorkflowFile).string(),
+            differ.size() == 1 ? "a key" : std::to_string(differ.size()) + " keys",
+            fmt::join(differ, "; ")));
       resume = io::newestCheckpoint(
-          dir, io::fnv1a(resolved), [&](const std::filesystem::path& file, const std::string& why) {
+          dir, pastHash(resolved), [&](const std::filesystem::path& file, const std::string& why) {
             run_log.log->warn("checkpoint {} refused: {}; trying the one before", file.string(),
                               why);
           });
@@ -141,6 +154,9 @@ int run(const RunOptions& options) {
       std::ofstream out(dir / kResolvedWorkflowFile);
       out << resolved;
       if (!out) throw io::WriteError((dir / kResolvedWorkflowFile).string() + ": write failed");
+    } else {
+      // A resume that goes on further or writes otherwise: the run directory says so.
+      io::writeFileAtomically(dir / kResolvedWorkflowFile, resolved, "the resolved workflow");
     }
     run_log.addFile(dir / kLogFile, !resume);
     const auto& log = run_log.log;
@@ -169,7 +185,7 @@ int run(const RunOptions& options) {
     control.on_fields = [&renderer](const OutputFrame& frame) { renderer.onFields(frame); };
     control.resume = resume ? &*resume : nullptr;
     control.stop = &g_stop;
-    control.workflow_hash = io::fnv1a(resolved);
+    control.workflow_hash = pastHash(resolved);
     control.checkpoints = true;
     // One run of the case with an aerodynamic model; 0 when it went through, else the exit
     // status it stopped with.
@@ -192,7 +208,7 @@ int run(const RunOptions& options) {
         // that is not finite) or the disk, not the input. Keep it in the log too.
         for (const auto& d : e.diagnostics()) log->error("{}", d);
         log->error("the run stopped; what it wrote so far is in {}", dir.string());
-        const auto kept = io::newestCheckpoint(dir, io::fnv1a(resolved), [](auto&&, auto&&) {});
+        const auto kept = io::newestCheckpoint(dir, pastHash(resolved), [](auto&&, auto&&) {});
         if (kept && how.checkpoints)
           log->error("its last checkpoint is step {} (t = {:.4f} c/V), in {}/{}", kept->step,
                      kept->time, dir.string(), io::kCheckpointFolder);

@@ -51,6 +51,19 @@ for f in history.csv subiterations.csv fields/volume.pvd fields/wall.pvd fields/
     { echo "$f differs between the run that went through and the stopped and resumed one"; exit 1; }
 done
 
+# A finished run taken further: 200 steps, then resumed to the workflow's 400, the same history as
+# the run that went through; a resume that would change the past (dt) is refused by key.
+"$gustwb" run "$workflow" --output "$work/extended" --force --set time.steps=200 > "$work/extended.log" 2>&1 &&
+  "$gustwb" run "$workflow" --resume "$work/extended" > "$work/extended2.log" 2>&1 ||
+  { echo "extending a finished run failed"; cat "$work/extended2.log"; exit 1; }
+cmp "$work/through/history.csv" "$work/extended/history.csv" ||
+  { echo "the extended run's history differs from the run that went through"; exit 1; }
+if "$gustwb" run "$workflow" --resume "$work/extended" --set time.dt=0.05 > "$work/refused.log" 2>&1; then
+  echo "a resume that changes dt was taken"; exit 1
+fi
+grep -q "in a key that shaped what was computed: time.dt: 0.1 in the run, 0.05 given" "$work/refused.log" ||
+  { echo "no key-by-key refusal"; cat "$work/refused.log"; exit 1; }
+
 # Everything a run writes is gustwb's own: --force into a finished run (with images and plots)
 # keeps nothing.
 "$gustwb" run "$workflow" --output "$work/through" --force --set output.images=true > "$work/again.log" 2>&1 ||
@@ -99,4 +112,4 @@ if [ -n "$xvfb" ]; then
   if kill -0 "$xvfb" 2> /dev/null; then echo "Xvfb $xvfb outlived a SIGKILLed gustwb"; exit 1; fi
 fi
 [ -f "$work/live/history.csv" ] || { echo "the refused run removed the live run's history"; exit 1; }
-echo "stopped after $((steps - 2)) steps (exit 3), resumed: history.csv, subiterations.csv and the field series identical, the log appended; a second signal stops at once and says so; SIGHUP stops cleanly; a live run's directory is locked${xvfb:+; its Xvfb died with it}"
+echo "stopped after $((steps - 2)) steps (exit 3), resumed: history.csv, subiterations.csv and the field series identical, the log appended; a second signal stops at once and says so; SIGHUP stops cleanly; a finished run extends; a live run's directory is locked${xvfb:+; its Xvfb died with it}"

@@ -1,0 +1,75 @@
+#include "case/resume_compatibility.hpp"
+
+#include <map>
+#include <utility>
+
+#include "io/byte_stream.hpp"
+#include "io/yaml_tree.hpp"
+
+namespace gustwb {
+
+namespace {
+
+bool mayChange(const std::string& path) {
+  return path == "time.steps" || path == "output" || path.rfind("output.", 0) == 0;
+}
+
+void flatten(const io::YamlNode& node, const std::string& path,
+             std::vector<std::pair<std::string, std::string>>& out) {
+  if (mayChange(path)) return;
+  switch (node.kind) {
+    case io::YamlNode::Kind::Map:
+      for (const auto& e : node.entries)
+        flatten(e.second, path.empty() ? e.first.scalar : path + "." + e.first.scalar, out);
+      return;
+    case io::YamlNode::Kind::Sequence:
+      for (std::size_t n = 0; n < node.items.size(); ++n)
+        flatten(node.items[n], path + "[" + std::to_string(n) + "]", out);
+      return;
+    case io::YamlNode::Kind::Scalar:
+      out.emplace_back(path, node.scalar);
+      return;
+    case io::YamlNode::Kind::Null:
+      out.emplace_back(path, "~");
+      return;
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> flattened(const std::string& yaml,
+                                                           const std::string& label) {
+  std::vector<std::string> diagnostics;
+  const io::YamlNode root = io::parseYaml(yaml, label, diagnostics);
+  std::vector<std::pair<std::string, std::string>> out;
+  flatten(root, "", out);
+  return out;
+}
+
+}  // namespace
+
+std::uint64_t pastHash(const std::string& resolved_yaml) {
+  std::string text;
+  for (const auto& [path, value] : flattened(resolved_yaml, "the resolved workflow"))
+    text += path + ": " + value + "\n";
+  return io::fnv1a(text);
+}
+
+std::vector<std::string> pastDifferences(const std::string& run_yaml,
+                                         const std::string& given_yaml) {
+  const auto run = flattened(run_yaml, "the run's workflow.resolved.yaml");
+  const auto given = flattened(given_yaml, "the workflow given");
+  const std::map<std::string, std::string> in_run(run.begin(), run.end()),
+      in_given(given.begin(), given.end());
+  std::vector<std::string> out;
+  for (const auto& [path, value] : run) {
+    const auto it = in_given.find(path);
+    if (it == in_given.end())
+      out.push_back(path + ": " + value + " in the run, not given");
+    else if (it->second != value)
+      out.push_back(path + ": " + value + " in the run, " + it->second + " given");
+  }
+  for (const auto& [path, value] : given)
+    if (!in_run.count(path)) out.push_back(path + ": " + value + " given, not in the run");
+  return out;
+}
+
+}  // namespace gustwb

@@ -1,0 +1,24 @@
+// What a --resume may change. A resumed run continues from a checkpoint, so every key that
+// shaped what was computed up to it must be as it was; the keys that only say how long to go on
+// and what to write (time.steps and the whole output section) may change, so that a finished
+// 80-step run can be taken on to 120 steps (issue 21).
+//
+// Both work on resolved workflows (case/workflow.hpp's resolvedYaml: every key written out), read
+// back as YAML and flattened to "section.key: value" lines in file order.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gustwb {
+
+// The checkpoints' workflow hash: FNV-1a of the flattened keys a resume may not change.
+std::uint64_t pastHash(const std::string& resolved_yaml);
+
+// The keys a resume may not change that differ between the run's resolved workflow and the one
+// given: "time.dt: 0.05 in the run, 0.1 given" (a key only in one: "... not in the run").
+std::vector<std::string> pastDifferences(const std::string& run_yaml,
+                                         const std::string& given_yaml);
+
+}  // namespace gustwb
