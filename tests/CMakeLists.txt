@@ -120,6 +120,18 @@ foreach(wf IN LISTS shipped_workflows)
   set_tests_properties(workflow.run.${wf} PROPERTIES
     PASS_REGULAR_EXPRESSION "done: [0-9]+ steps")
 endforeach()
+# The forced pitch of AGARD CT5 (2.51 deg) is in the history's theta and alpha (it was 0 there).
+add_test(NAME workflow.files.naca0012_pitching_agard_ct5.theta
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/column_range.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_pitching_agard_ct5/history.csv
+                 "theta [deg]" 2.50 2.52)
+add_test(NAME workflow.files.naca0012_pitching_agard_ct5.alpha
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/column_range.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_pitching_agard_ct5/history.csv
+                 "alpha [deg]" 2.51 2.54)
+set_tests_properties(workflow.files.naca0012_pitching_agard_ct5.theta
+                     workflow.files.naca0012_pitching_agard_ct5.alpha PROPERTIES
+  DEPENDS workflow.run.naca0012_pitching_agard_ct5)
 # The 3D workflows run their coarse level in CI (the shipped level is medium, run by hand: the
 # README and the closing notes give its figures), three multigrid levels for the coarse grid.
 # The SST cruises' loads settle to four digits in 100 cycles (their residual stalls near four

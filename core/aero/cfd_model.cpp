@@ -570,12 +570,16 @@ mesh::RigidMotion CfdModel::rigidMotion(std::span<const double> q, double t) con
   r.theta = theta;
   if (forced_amplitude_ != 0.0) {
     // theta_f about its own axis: shift the centre so one rotation does both (both about y).
-    const double theta_f =
-        forced_amplitude_ * (std::sin(forced_omega_ * t + forced_phase_) - std::sin(forced_phase_));
     if (pitch_.empty()) r.centre = forced_axis_;  // bind() checked the axes agree otherwise
-    r.theta += theta_f;
+    r.theta += forcedPitch(t);
   }
   return r;
+}
+
+double CfdModel::forcedPitch(double t) const {
+  if (forced_amplitude_ == 0.0) return 0.0;
+  return forced_amplitude_ *
+         (std::sin(forced_omega_ * t + forced_phase_) - std::sin(forced_phase_));
 }
 
 io::FlowCondition CfdModel::flowCondition() const {
@@ -841,6 +845,7 @@ void CfdModel::beginStep(double t_next, double dt, double phi) {
 
 void CfdModel::subiterate(const MotionState& state, AeroLoads& loads) {
   loads.generalized_force.assign(modes_.size(), 0.0);
+  loads.prescribed_pitch = stepping_ ? forcedPitch(t_next_) : 0.0;
   if (!stepping_) {  // the cruise: its loads, and zero incremental forces
     loads.cl = cruise_.cl;
     loads.cd = cruise_.cd;

@@ -87,6 +87,8 @@ class CfdModel final : public AerodynamicModel {
   flow::WallSelection wing_walls_;
   // The flight condition of this case's flow, stored with and checked against a flow solution.
   io::FlowCondition flowCondition() const;
+  // The forced pitch oscillation's angle at t [c/V] (0 without one) [rad].
+  double forcedPitch(double t) const;
   std::unique_ptr<geometry::WingSurface> wing_;           // the geometry section's wing, or null
   Eigen::Vector3d root_point_ = Eigen::Vector3d::Zero();  // root moments' axes [c]
   std::vector<double> section_eta_{0.2, 0.4, 0.6, 0.8, 0.9, 0.95};

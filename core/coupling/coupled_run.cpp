@@ -129,8 +129,12 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
   ModalIntegrator integrator(coefficients, wf.time.phi, wf.time.dt * time_scale);
   CoupledTimeLoop loop(*aero, integrator, wf.time);
 
-  std::vector<std::string> columns = {"step",   "t [c/V]", "t [s]", "CL",          "CD",       "Cm",
-                                      "dn [g]", "z [m]",   "z [c]", "theta [deg]", "w_g [m/s]"};
+  // theta: the structure's pitch and any the aerodynamic model imposes (a forced oscillation);
+  // alpha: the angle of attack the motion makes, alpha_cruise + theta - atan(zdot / V) (the
+  // gust's w_g / V comes on top, in its own column).
+  std::vector<std::string> columns = {"step",  "t [c/V]",     "t [s]",       "CL",
+                                      "CD",    "Cm",          "dn [g]",      "z [m]",
+                                      "z [c]", "theta [deg]", "alpha [deg]", "w_g [m/s]"};
   for (std::size_t i = 0; i < modes.size(); ++i)
     columns.push_back(fmt::format("q{} [{}]", i + 1, modes[i].q_unit));
   for (std::size_t i = 0; i < modes.size(); ++i)
@@ -165,7 +169,9 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
     const auto qddot = loop.qddot();
     const double t = loop.time();
     const double z = plunge >= 0 ? q[plunge] : 0.0;
-    const double theta = pitch >= 0 ? q[pitch] : 0.0;
+    const double theta = (pitch >= 0 ? q[pitch] : 0.0) + loop.loads().prescribed_pitch;
+    const double zdot = plunge >= 0 ? loop.structure().qdot()[std::size_t(plunge)] : 0.0;
+    const double alpha = ref.alpha_rad + theta - std::atan(zdot / ref.velocity);
     const double dn = plunge >= 0 ? qddot[plunge] / ref.g : 0.0;
     const double w_g = gust->velocityAt(t).z() * ref.velocity;
     if (std::abs(dn) > std::abs(summary.peak_dn)) {
@@ -182,6 +188,7 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
            z,
            z / ref.chord,
            theta * 180.0 / std::numbers::pi,
+           alpha * 180.0 / std::numbers::pi,
            w_g};
     for (double qi : q) row.push_back(qi);
     for (double F : loop.loads().generalized_force) row.push_back(F);

@@ -43,7 +43,7 @@ TEST(PluginLoader, WrongAbi) {
   EXPECT_THAT([&] { r.loadFile(f); },
               ThrowsMessage<Error>("plugin '" + f +
                                    "' was built for plugin ABI 999, but this gustwb supports ABI "
-                                   "2: rebuild the plugin against this gustwb"));
+                                   "3: rebuild the plugin against this gustwb"));
 }
 
 TEST(PluginLoader, WrongBuildTag) {

@@ -38,6 +38,9 @@ struct AeroLoads {
   // The model's further loads, in the order and units of its extraLoadNames() (a wing's root
   // bending moment, say).
   std::vector<double> extra;
+  // A pitch the model imposes itself at this time, on top of the structure's (a forced
+  // oscillation about its own axis) [rad]: the history's theta and alpha include it.
+  double prescribed_pitch = 0.0;
 };
 
 class GUSTWB_API AerodynamicModel : public PluginObject {
