@@ -24,9 +24,9 @@ add_library(gustwb_test_support STATIC support/test_support.cpp)
 target_include_directories(gustwb_test_support PUBLIC
   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(gustwb_test_support PUBLIC gustwb::core_internal GTest::gtest GTest::gmock)
+# Tests read only the clone (share/ holds the shared grid they use, with its provenance).
 target_compile_definitions(gustwb_test_support PUBLIC
-  GUSTWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  GUSTWB_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+  GUSTWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(unit_tests
   unit/entropy_fix_test.cpp

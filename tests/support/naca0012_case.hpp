@@ -16,7 +16,7 @@
 namespace gustwb::test {
 
 inline const std::string kSharedNacaGrid =
-    std::string(GUSTWB_SHARED_DIR) + "/grids/naca0012_c_257x65.x";
+    std::string(GUSTWB_SOURCE_DIR) + "/share/grids/naca0012_c_257x65.x";
 inline constexpr double kNacaAlpha = 1.25 * M_PI / 180.0;
 
 inline std::unique_ptr<flow::FlowSolver> naca0012OnSharedGrid(const std::string& flux = "hllew") {

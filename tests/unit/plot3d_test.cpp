@@ -15,7 +15,7 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-const std::string kSharedGrid = std::string(GUSTWB_SHARED_DIR) + "/grids/naca0012_c_257x65.x";
+const std::string kSharedGrid = std::string(GUSTWB_SOURCE_DIR) + "/share/grids/naca0012_c_257x65.x";
 
 TEST(Plot3d, ReadsTheSharedNaca0012Grid) {
   ASSERT_TRUE(std::filesystem::exists(kSharedGrid)) << kSharedGrid;
