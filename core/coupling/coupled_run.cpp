@@ -73,6 +73,14 @@ std::unique_ptr<Interface> make(const PluginRegistry& registry, const PluginSele
       contextFor(registry, entry.kind, entry.name, reference, geometry, log, output_dir));
 }
 
+// "42 s", "3 min 05 s", "2 h 07 min".
+std::string wallTime(double seconds) {
+  const long long s = std::llround(std::max(0.0, seconds));
+  if (s < 60) return fmt::format("{} s", s);
+  if (s < 3600) return fmt::format("{} min {:02d} s", s / 60, s % 60);
+  return fmt::format("{} h {:02d} min", s / 3600, (s % 3600) / 60);
+}
+
 }  // namespace
 
 CaseModels buildModels(const Workflow& wf, const PluginRegistry& registry,
@@ -205,9 +213,12 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
     summary_out.last_checkpoint = io::writeCheckpoint(run_dir, c, wf.output.checkpoints_kept);
     const double ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    log->info("checkpoint {} ({}): {} ({:.1f} MB, {:.0f} ms)", c.step, why,
-              summary_out.last_checkpoint.filename().string(),
-              double(std::filesystem::file_size(summary_out.last_checkpoint)) / 1e6, ms);
+    // The periodic ones go to the log file only (debug), the cruise's, the end's and a
+    // signal's to the console too.
+    log->log(std::string_view(why) == "due" ? spdlog::level::debug : spdlog::level::info,
+             "checkpoint {} ({}): {} ({:.1f} MB, {:.0f} ms)", c.step, why,
+             summary_out.last_checkpoint.filename().string(),
+             double(std::filesystem::file_size(summary_out.last_checkpoint)) / 1e6, ms);
   };
   auto fields = [&] {
     if (!control.on_fields) return;
@@ -264,13 +275,21 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
         std::chrono::duration<double>(now - last_progress).count() >= wf.output.progress_every_s) {
       last_progress = now;
       const auto q = loop.structure().q();
+      const double theta =
+          (pitch >= 0 ? q[std::size_t(pitch)] : 0.0) + loop.loads().prescribed_pitch;
+      // Wall time so far, per step and left at that pace (of this run's steps, not a resumed
+      // run's first part).
+      const double elapsed = std::chrono::duration<double>(now - start).count();
+      const double per_step = elapsed / double(n - first_step + 1);
       log->info(
-          "step {}/{}  t = {:.3f} c/V ({:.4f} s)  CL = {:.5f}  z = {:.5g} m  theta = {:.5g} deg{}",
+          "step {}/{}  t = {:.3f} c/V ({:.4f} s)  CL = {:.5f}  z = {:.5g} m  theta = {:.5g} deg{}"
+          "  [{} elapsed, {:.3g} s a step, {} left]",
           n, wf.time.steps, loop.time(), loop.time() * time_scale, loop.loads().cl,
-          plunge >= 0 ? q[plunge] : 0.0, pitch >= 0 ? q[pitch] * 180.0 / std::numbers::pi : 0.0,
+          plunge >= 0 ? q[std::size_t(plunge)] : 0.0, theta * 180.0 / std::numbers::pi,
           sub.first > 0.0 ? fmt::format("  ({} subiterations, residual {:.2e} -> {:.2e})",
                                         sub.count, sub.first, sub.last)
-                          : std::string());
+                          : std::string(),
+          wallTime(elapsed), per_step, wallTime(per_step * double(wf.time.steps - n)));
     }
   }
   summary.steps = wf.time.steps;
