@@ -290,6 +290,16 @@ set_tests_properties(restart.stop_and_resume PROPERTIES
 add_test(NAME cli.plugins_lists_every_plugin COMMAND gustwb plugins)
 set_tests_properties(cli.plugins_lists_every_plugin PROPERTIES
   PASS_REGULAR_EXPRESSION "flux \\(3\\):.*hlle.*hllew.*roe.*gust \\(3\\):.*harmonic.*one_minus_cosine.*sharp_edged.*structure \\(3\\):.*modal.*rigid_plunge.*rigid_plunge_pitch")
+# Nested schemas are discoverable: every key of a section, and one section by name.
+add_test(NAME cli.plugins_shows_a_nested_section COMMAND gustwb plugins aerodynamics cfd grid)
+set_tests_properties(cli.plugins_shows_a_nested_section PROPERTIES
+  PASS_REGULAR_EXPRESSION "section grid:\n    generator +one of: naca_c_grid.*\n    level +one of: coarse, medium, fine")
+add_test(NAME cli.plugins_shows_nested_keys COMMAND gustwb plugins aerodynamics cfd)
+set_tests_properties(cli.plugins_shows_nested_keys PROPERTIES
+  PASS_REGULAR_EXPRESSION "\n    grid +a mapping \\(grid section\\)[^\n]*\n[^\n]*\n        generator ")
+add_test(NAME cli.version COMMAND gustwb --version)
+set_tests_properties(cli.version PROPERTIES
+  PASS_REGULAR_EXPRESSION "^gustwb [0-9]+[.][0-9]+[.][0-9]+ \\(build tag [^,]+, plugin ABI [0-9]+\\)")
 add_test(NAME cli.numerical_guard_stops_the_run
          COMMAND gustwb run ${CMAKE_CURRENT_SOURCE_DIR}/errors/run_guard_infinite_force.yaml
                  --output ${CMAKE_CURRENT_BINARY_DIR}/runs/guard --force)

@@ -9,7 +9,10 @@ namespace gustwb {
 void registerCoreBuiltins(PluginRegistrar& registrar) {
   registrar.add<QuasiSteady>("quasi_steady",
                              "Quasi-steady lift from the angle of attack, no lag (Eqs. 7-8)");
-  registrar.add<CfdModel>("cfd", "The flow solver: steady Euler (the cruise) in this version");
+  registrar.add<CfdModel>(
+      "cfd",
+      "The flow solver: Euler or thin-layer Navier-Stokes on structured multiblock grids, 2D and "
+      "3D, steady (the cruise) and time-accurate, moving and deforming grids");
 }
 
 }  // namespace gustwb

@@ -71,7 +71,21 @@ const std::vector<std::pair<std::string, PluginKind>> kKinds = {
 std::string describeDefault(const ParamSpec& spec) {
   if (spec.isRequired()) return "required";
   if (spec.isOptional()) return "optional";
+  if (!spec.defaultValue()) return "optional";
   return "default " + formatValue(*spec.defaultValue());
+}
+
+// Every key of a schema with its type, unit, default and doc, and the keys of its nested
+// sections below it, indented.
+void printSchema(const ParamSchema& schema, int indent) {
+  const std::string pad(std::size_t(indent), ' ');
+  for (const auto& spec : schema.specs()) {
+    const std::string unit = spec.unit().empty() ? "" : " [" + spec.unit() + "]";
+    std::cout << fmt::format("{}{:<22} {}{}; {}\n{}  {}\n", pad, spec.name(), spec.expected(), unit,
+                             describeDefault(spec), pad, spec.doc());
+    if (spec.type() == ParamType::Section && spec.nestedSchema())
+      printSchema(*spec.nestedSchema(), indent + 4);
+  }
 }
 
 }  // namespace
@@ -285,7 +299,12 @@ int check(const std::filesystem::path& workflow, const std::vector<std::string>&
   }
 }
 
-int plugins(const std::string& kind, const std::string& name) {
+std::string versionText() {
+  return fmt::format("gustwb 0.1.0 (build tag {}, plugin ABI {})", GUSTWB_BUILD_TAG,
+                     GUSTWB_PLUGIN_ABI);
+}
+
+int plugins(const std::string& kind, const std::string& name, const std::string& section) {
   try {
     PluginRegistry registry;
     registry.addBuiltins();
@@ -305,12 +324,35 @@ int plugins(const std::string& kind, const std::string& name) {
     }
     if (!name.empty()) {
       const PluginEntry& e = registry.find(*only, name);
-      std::cout << fmt::format("{}/{}: {}\n  library: {} {} ({})\n  parameters:\n",
-                               toString(e.kind), e.name, e.summary, e.library_name,
-                               e.library_version, e.file);
-      for (const auto& spec : e.schema.specs())
-        std::cout << fmt::format("    {:<22} {}; {}\n      {}\n", spec.name(), spec.expected(),
-                                 describeDefault(spec), spec.doc());
+      // One nested section of the schema (a dotted path: "grid", "viscous"), or all of it.
+      const ParamSchema* schema = &e.schema;
+      std::string where = "parameters";
+      if (!section.empty()) {
+        std::string rest = section;
+        while (!rest.empty()) {
+          const std::string part = rest.substr(0, rest.find('.'));
+          rest = rest.find('.') == std::string::npos ? "" : rest.substr(rest.find('.') + 1);
+          const ParamSpec* spec = nullptr;
+          std::vector<std::string> sections;
+          for (const auto& s : schema->specs())
+            if (s.type() == ParamType::Section && s.nestedSchema()) {
+              sections.push_back(s.name());
+              if (s.name() == part) spec = &s;
+            }
+          if (!spec) {
+            std::string message = fmt::format("{} plugin '{}' has no section '{}'",
+                                              toString(e.kind), e.name, section);
+            const std::string hint = suggest(part, sections);
+            if (!hint.empty()) message += "; did you mean '" + hint + "'?";
+            throw Error(message + " (its sections: " + joinNames(sections) + ")");
+          }
+          schema = spec->nestedSchema();
+        }
+        where = "section " + section;
+      }
+      std::cout << fmt::format("{}/{}: {}\n  library: {} {} ({})\n  {}:\n", toString(e.kind),
+                               e.name, e.summary, e.library_name, e.library_version, e.file, where);
+      printSchema(*schema, 4);
       return kExitOk;
     }
     for (const auto& [kind_name, k] : kKinds) {

@@ -34,6 +34,8 @@ int run(const RunOptions& options);
 // The images and plots of a finished run again, from its files (no solver).
 int render(const RenderOptions& options);
 int check(const std::filesystem::path& workflow, const std::vector<std::string>& overrides = {});
-int plugins(const std::string& kind, const std::string& name);
+int plugins(const std::string& kind, const std::string& name, const std::string& section = "");
+// "gustwb 0.1.0 (build tag ..., plugin ABI 3)".
+std::string versionText();
 
 }  // namespace gustwb::app

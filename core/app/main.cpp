@@ -4,7 +4,8 @@
 //   gustwb render RUN_DIR [--camera top|side|front|isometric] [--deformation-scale K]
 //                 [--plots-only]
 //   gustwb check FILE [--set PATH=VALUE ...]
-//   gustwb plugins [KIND [NAME]]
+//   gustwb plugins [KIND [NAME [SECTION]]]
+//   gustwb --version
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
@@ -12,6 +13,7 @@
 int main(int argc, char** argv) {
   CLI::App cli{"gustwb: time-domain gust response of rigid and flexible aircraft"};
   cli.require_subcommand(1);
+  cli.set_version_flag("--version", gustwb::app::versionText());
 
   gustwb::app::RunOptions run_options;
   std::string output;
@@ -47,10 +49,12 @@ int main(int argc, char** argv) {
   std::vector<std::string> check_overrides;
   check->add_option("--set", check_overrides, "Change one key of the workflow, PATH=VALUE");
 
-  std::string kind, name;
+  std::string kind, name, section;
   auto* plugins = cli.add_subcommand("plugins", "List plugins, or show one's parameters");
   plugins->add_option("KIND", kind, "aerodynamics, flux, gust, structure or turbulence");
-  plugins->add_option("NAME", name, "A plugin's name: show its parameters");
+  plugins->add_option("NAME", name, "A plugin's name: show its parameters, nested ones too");
+  plugins->add_option("SECTION", section,
+                      "One nested section of its parameters (grid, viscous, loads.x ...)");
 
   try {
     cli.parse(argc, argv);
@@ -69,6 +73,6 @@ int main(int argc, char** argv) {
     return gustwb::app::render(render_options);
   }
   if (*check) return gustwb::app::check(check_file, check_overrides);
-  if (*plugins) return gustwb::app::plugins(kind, name);
+  if (*plugins) return gustwb::app::plugins(kind, name, section);
   return gustwb::app::kExitBadInput;
 }
