@@ -120,6 +120,10 @@ foreach(wf IN LISTS shipped_workflows)
   set_tests_properties(workflow.run.${wf} PROPERTIES
     PASS_REGULAR_EXPRESSION "done: [0-9]+ steps")
 endforeach()
+# The sharp-edged gust's lift at its last step, as its header states it (0.04405 at t = 15 c/V,
+# rising towards the steady 0.0473).
+set_tests_properties(workflow.run.naca0012_sharp_edged_gust PROPERTIES
+  PASS_REGULAR_EXPRESSION "step 300/300 +t = 15[.]000 c/V[^\n]*CL = 0[.]0440[4-6]")
 # The forced pitch of AGARD CT5 (2.51 deg) is in the history's theta and alpha (it was 0 there).
 add_test(NAME workflow.files.naca0012_pitching_agard_ct5.theta
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/column_range.sh
