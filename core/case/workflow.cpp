@@ -381,6 +381,24 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
   wf.output.camera = wf.output_params.string("camera");
   wf.output.deformation_scale = wf.output_params.real("deformation_scale");
   wf.output.progress_every_s = wf.output_params.real("progress_every_s");
+  // What the run would write is bounded too, not only what it reads (issue 21): at most
+  // kMaxHistoryRows rows of history.csv (about 3 GB at 15 columns) and kMaxFieldOutputs field
+  // outputs.
+  const long long rows = wf.time.steps / std::max(1LL, wf.output.history_every);
+  if (rows > kMaxHistoryRows)
+    wf.output_params.fail(
+        "history_every",
+        fmt::format("time.steps = {} with a row every {} steps makes {} rows of history.csv; "
+                    "at most {}: give history_every >= {}",
+                    wf.time.steps, wf.output.history_every, rows, kMaxHistoryRows,
+                    (wf.time.steps + kMaxHistoryRows - 1) / kMaxHistoryRows));
+  if (wf.output.fields_every > 0 && wf.time.steps / wf.output.fields_every > kMaxFieldOutputs)
+    wf.output_params.fail(
+        "fields_every",
+        fmt::format("time.steps = {} with fields every {} steps makes {} field outputs; at most "
+                    "{}: give fields_every >= {}",
+                    wf.time.steps, wf.output.fields_every, wf.time.steps / wf.output.fields_every,
+                    kMaxFieldOutputs, (wf.time.steps + kMaxFieldOutputs - 1) / kMaxFieldOutputs));
   return wf;
 }
 

@@ -30,6 +30,10 @@ struct TimeSettings {
   long long max_subiterations = 50;  // ... but at most this often
 };
 
+// Bounds on what a run may write, checked when the workflow is read.
+inline constexpr long long kMaxHistoryRows = 10'000'000;
+inline constexpr long long kMaxFieldOutputs = 10'000;
+
 struct OutputSettings {
   long long history_every = 1;       // write a history row every N steps
   double progress_every_s = 2.0;     // wall-clock seconds between progress lines

@@ -55,7 +55,7 @@ INSTANTIATE_TEST_SUITE_P(Files, WorkflowErrors,
                                            "unknown_section", "many_errors", "harmonic_k_and_omega",
                                            "missing_section", "bad_case_name", "mode_file_missing",
                                            "geometry_errors", "wing_grid_without_geometry",
-                                           "cgns_missing"),
+                                           "cgns_missing", "output_too_large"),
                          [](const auto& info) { return test::gtestName(info.param); });
 
 }  // namespace
