@@ -10,6 +10,7 @@
 
 #include "aero/cfd_model.hpp"
 #include "gustwb/error.hpp"
+#include "render/convergence_plots.hpp"
 #include "render/field_images.hpp"
 #include "render/field_series.hpp"
 #include "render/history_plots.hpp"
@@ -140,6 +141,7 @@ void RunRenderer::drawPlots(const std::string& main_label) {
     const auto runs = findHistories(run_dir_, main_label);
     plots_written_ += long(writeHistoryPlots(runs, case_name_, run_dir_ / "plots").size());
     plots_written_ += long(writeSectionPlots(run_dir_, case_name_).size());
+    plots_written_ += long(writeConvergencePlots(run_dir_, case_name_).size());
   } catch (const Error& e) {
     imagesFailed(e.what());
   } catch (const std::exception& e) {
