@@ -91,6 +91,15 @@ TEST(WingSurface, TheSstStandInsAreaAndMeanChordAreTheIssues) {
   EXPECT_NEAR(w.meanAerodynamicChord(), 2.7544, 5e-4);
 }
 
+// The coarse level with 32 cells round the section, the fine level's first cell given [m].
+WingGridSettings coarse32(double wall_spacing_fine) {
+  WingGridSettings s;
+  s.level = 0;
+  s.cells_section = 32;
+  s.wall_spacing_fine = wall_spacing_fine;
+  return s;
+}
+
 // A Sears-Haack body on the x axis [m].
 BodyGeometry searsHaack(double nose_x, double length, double max_radius) {
   BodyGeometry b;
@@ -118,10 +127,7 @@ std::size_t wallFaces(const flow::Boundaries& b) {
 }
 
 TEST(WingCHGrid, ValidCellsAtSweepsOf0To70DegAndThicknessOf3To12Percent) {
-  WingGridSettings s;
-  s.level = 0;
-  s.cells_section = 32;
-  s.wall_spacing_fine = 2.5e-4;
+  const WingGridSettings s = coarse32(2.5e-4);
   for (double sweep : {0.0, 35.0, 70.0})
     for (double t : {0.03, 0.12})
       for (WingTip tip : {WingTip::Flat, WingTip::Rounded}) {
@@ -178,10 +184,7 @@ TEST(WingCHGrid, ViscousGridsWithLinesLeavingTheWallAlongItsNormalAreValidToo) {
 }
 
 TEST(WingCHGrid, TheSstWingAtItsCrankAndTheFullModelsRootPlane) {
-  WingGridSettings s;
-  s.level = 0;
-  s.cells_section = 32;
-  s.wall_spacing_fine = 1e-3;
+  const WingGridSettings s = coarse32(1e-3);
   AircraftGeometry g = sstWing();
   // The cranked wing from the centreline: the stations' y start at 0 (the stand-in's body
   // is left out).
@@ -235,10 +238,7 @@ TEST(WingCHGrid, ClearErrorsForWhatItCannotGrid) {
 }
 
 TEST(WingBodyGrid, TheRootPlaneWrapsOntoTheBodyAndTheSymmetryPlaneAndTheWingMeetsTheBody) {
-  WingGridSettings s;
-  s.level = 0;
-  s.cells_section = 32;
-  s.wall_spacing_fine = 1e-3;
+  const WingGridSettings s = coarse32(1e-3);
   AircraftGeometry g = sstWing();
   g.body = searsHaack(0.0, 11.5, 0.33);  // the SST stand-in's
   for (bool half : {true, false}) {
@@ -307,10 +307,7 @@ TEST(WingBodyGrid, TheRootPlaneWrapsOntoTheBodyAndTheSymmetryPlaneAndTheWingMeet
 }
 
 TEST(WingBodyGrid, ValidCellsAtSweepsOf0To70DegAndThicknessOf3To12Percent) {
-  WingGridSettings s;
-  s.level = 0;
-  s.cells_section = 32;
-  s.wall_spacing_fine = 2.5e-4;
+  const WingGridSettings s = coarse32(2.5e-4);
   for (double sweep : {0.0, 35.0, 70.0})
     for (double t : {0.03, 0.12}) {
       SCOPED_TRACE(::testing::Message() << "sweep " << sweep << " deg, t/c " << t);
