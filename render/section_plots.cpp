@@ -89,7 +89,11 @@ std::vector<std::filesystem::path> writeSectionPlots(const std::filesystem::path
         s.markers = true;
         plot.series.push_back(std::move(s));
       }
-    const auto png = folder / fmt::format("cp_eta_{}.png", eta);
+    // A 2D section has its one station at eta 0: plots/cp.png.
+    const bool section_2d = computed.size() == 1 && eta == "0.0000";
+    if (section_2d) plot.title = fmt::format("{}: Cp", case_name);
+    const auto png =
+        folder / (section_2d ? std::string("cp.png") : fmt::format("cp_eta_{}.png", eta));
     writeLinePlot(plot, png);
     written.push_back(png);
   }

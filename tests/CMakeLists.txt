@@ -120,6 +120,16 @@ foreach(wf IN LISTS shipped_workflows)
   set_tests_properties(workflow.run.${wf} PROPERTIES
     PASS_REGULAR_EXPRESSION "done: [0-9]+ steps")
 endforeach()
+# A 2D steady run draws its convergence and its Cp with the measured points the workflow names
+# (the RAE 2822's 52 upper taps over plots/cp.png).
+add_test(NAME workflow.files.rae2822_case9.plots
+         COMMAND ${CMAKE_COMMAND} -E cat
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/rae2822_case9/sections_measured.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/rae2822_case9/plots/cp.png
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/rae2822_case9/plots/convergence_residual.png)
+set_tests_properties(workflow.files.rae2822_case9.plots PROPERTIES
+  DEPENDS workflow.run.rae2822_case9
+  PASS_REGULAR_EXPRESSION "eta,x/c,z/c,Cp,side\n0[.]0000,0[.]000200,0[.]000000,0[.]376100,upper")
 # The sharp-edged gust's lift at its last step, as its header states it (0.04405 at t = 15 c/V,
 # rising towards the steady 0.0473).
 set_tests_properties(workflow.run.naca0012_sharp_edged_gust PROPERTIES

@@ -51,6 +51,8 @@ aerodynamics:
   cfl_ramp_iterations: 200
   steady_iterations: 6000
   residual_drop: 10
+  loads:
+    experiment_cp: ../share/experiments/rae2822_case9_cp_upper.dat   # drawn over plots/cp.png
 time:
   dt: 0.05
   steps: 0

@@ -87,10 +87,12 @@ ParamSchema loadsSchema() {
   s.path("experiment_cp")
       .optional()
       .doc(
-          "3D: measured Cp at the section_eta stations, drawn over the computed cuts: one zone a "
+          "Measured Cp drawn over the computed: in 3D at the section_eta stations, one zone a "
           "station in their order, each begun by a line 'ZONE ...', each data row ending in x/c, "
-          "z/c, Cp (local chords; z/c > 0 the upper surface); '#' starts a comment (as "
-          "share/experiments/onera_m6_2308_cp.dat)");
+          "z/c, Cp (local chords; z/c > 0 the upper surface; as "
+          "share/experiments/onera_m6_2308_cp.dat); in 2D one zone (or none: a plain table), "
+          "rows of x/c, z/c, Cp or of x/c, Cp for the upper surface (as "
+          "share/experiments/rae2822_case9_cp_upper.dat); '#' starts a comment");
   s.integer("span_strips")
       .unit("-")
       .byDefault(0)
@@ -139,15 +141,16 @@ std::vector<std::vector<std::array<double, 3>>> readMeasuredCp(const std::filesy
     std::istringstream row(line);
     std::vector<double> v;
     for (double x; row >> x;) v.push_back(x);
-    if (v.size() < 3 || !row.eof())
+    if (v.size() < 2 || !row.eof())
       throw Error(
-          fmt::format("{}:{}: expected a row of numbers ending in x/c, z/c, Cp, found "
-                      "'{}'",
+          fmt::format("{}:{}: expected a row of numbers ending in x/c, z/c, Cp (or x/c, Cp: "
+                      "the upper surface), found '{}'",
                       file.string(), number, line));
-    if (zones.empty())
-      throw Error(
-          fmt::format("{}:{}: a data row before the first ZONE line", file.string(), number));
-    zones.back().push_back({v[v.size() - 3], v[v.size() - 2], v[v.size() - 1]});
+    if (zones.empty()) zones.emplace_back();  // a file without ZONE lines: one station
+    if (v.size() == 2)
+      zones.back().push_back({v[0], 0.0, v[1]});
+    else
+      zones.back().push_back({v[v.size() - 3], v[v.size() - 2], v[v.size() - 1]});
   }
   if (zones.size() != stations)
     throw Error(fmt::format("{}: {} zones, expected one a station of section_eta ({})",
@@ -452,7 +455,8 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
     span_strips_ = int(l.integer("span_strips"));
     if (l.has("experiment_cp")) {
       try {
-        measured_cp_ = readMeasuredCp(l.string("experiment_cp"), section_eta_.size());
+        measured_cp_ =
+            readMeasuredCp(l.string("experiment_cp"), three_d_ ? section_eta_.size() : 1);
       } catch (const Error& e) {
         l.fail("experiment_cp", e.what());
       }
@@ -711,6 +715,28 @@ void CfdModel::threeDLoads(flow::Coefficients& k, AeroLoads& loads) const {
   loads.extra = {k.cy, k.c_roll, k.c_yaw, scale * root.bending, scale * root.torsion};
 }
 
+void CfdModel::writeSectionCp2d() const {
+  // A 2D section's Cp: one station (eta 0) of sections.csv, x/c and z/c in chords from the
+  // grid's origin, and the measured points when the workflow names them.
+  if (three_d_ || context_.output_dir.empty()) return;
+  std::ofstream cuts(context_.output_dir / "sections.csv");
+  cuts << "eta,y [m],x/c,z/c,Cp,side\n";
+  auto points = flow::wallPressure(solver_->blocks(), solver_->boundaries(), solver_->freestream());
+  std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {
+    return a.side != b.side ? a.side > b.side : a.x.x() < b.x.x();
+  });
+  for (const auto& pt : points)
+    cuts << fmt::format("0.0000,0,{:.6f},{:.6f},{:.6f},{}\n", pt.x.x(), pt.x.z(), pt.cp,
+                        pt.side > 0 ? "upper" : "lower");
+  if (!measured_cp_.empty()) {
+    std::ofstream m(context_.output_dir / "sections_measured.csv");
+    m << "eta,x/c,z/c,Cp,side\n";
+    for (const auto& r : measured_cp_.front())
+      m << fmt::format("0.0000,{:.6f},{:.6f},{:.6f},{}\n", r[0], r[1], r[2],
+                       r[1] >= 0.0 ? "upper" : "lower");
+  }
+}
+
 void CfdModel::writeSpanLoads() const {
   if (!three_d_ || !wing_ || context_.output_dir.empty()) return;
   const double c_ref = reference_.chord;
@@ -808,6 +834,7 @@ void CfdModel::finishCruise() {
   // The cruise's generalized forces: F_i of the coupled steps are increments over them.
   if (!modes_.empty()) generalizedForces(cruise_force_);
   writeSpanLoads();
+  writeSectionCp2d();
   if (!context_.output_dir.empty()) {
     // Viscous: the skin friction too (its x and z components, traction / q_inf), face by face
     // in the same order as the pressure.

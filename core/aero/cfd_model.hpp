@@ -89,6 +89,8 @@ class CfdModel final : public AerodynamicModel {
   io::FlowCondition flowCondition() const;
   // The forced pitch oscillation's angle at t [c/V] (0 without one) [rad].
   double forcedPitch(double t) const;
+  // 2D: sections.csv (and sections_measured.csv) of the section's wall Cp, plotted as plots/cp.png.
+  void writeSectionCp2d() const;
   std::unique_ptr<geometry::WingSurface> wing_;           // the geometry section's wing, or null
   Eigen::Vector3d root_point_ = Eigen::Vector3d::Zero();  // root moments' axes [c]
   std::vector<double> section_eta_{0.2, 0.4, 0.6, 0.8, 0.9, 0.95};

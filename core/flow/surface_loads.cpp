@@ -119,7 +119,7 @@ std::vector<SurfacePoint> wallPressure(const std::vector<FlowBlock>& blocks,
     const std::size_t m = w.cell;
     const double speed = std::sqrt(W[1][m] * W[1][m] + W[2][m] * W[2][m] + W[3][m] * W[3][m]);
     const double a = std::sqrt(inf.gamma * W[4][m] / W[0][m]);
-    out.push_back({w.centre, (W[4][m] - inf.p) / 0.5, speed / a});
+    out.push_back({w.centre, (W[4][m] - inf.p) / 0.5, speed / a, -w.s_out.z() >= 0.0 ? 1 : -1});
   });
   return out;
 }

@@ -30,6 +30,7 @@ struct SurfacePoint {
   Eigen::Vector3d x;  // face centre [c]
   double cp;          // (p - p_inf) / q_inf
   double mach;        // local Mach number of the wall cell
+  int side = 0;       // +1 the face looks up (its normal out of the body has z >= 0), -1 down
 };
 
 // The loads of the wall faces of one block face (a patch), "block/face".
