@@ -728,13 +728,17 @@ void CfdModel::writeSectionCp2d() const {
   for (const auto& pt : points)
     cuts << fmt::format("0.0000,0,{:.6f},{:.6f},{:.6f},{}\n", pt.x.x(), pt.x.z(), pt.cp,
                         pt.side > 0 ? "upper" : "lower");
-  if (!measured_cp_.empty()) {
-    std::ofstream m(context_.output_dir / "sections_measured.csv");
-    m << "eta,x/c,z/c,Cp,side\n";
-    for (const auto& r : measured_cp_.front())
-      m << fmt::format("0.0000,{:.6f},{:.6f},{:.6f},{}\n", r[0], r[1], r[2],
+  writeMeasuredCp({0.0});
+}
+
+void CfdModel::writeMeasuredCp(const std::vector<double>& etas) const {
+  if (measured_cp_.empty()) return;
+  std::ofstream m(context_.output_dir / "sections_measured.csv");
+  m << "eta,x/c,z/c,Cp,side\n";
+  for (std::size_t n = 0; n < measured_cp_.size(); ++n)
+    for (const auto& r : measured_cp_[n])
+      m << fmt::format("{:.4f},{:.6f},{:.6f},{:.6f},{}\n", etas[n], r[0], r[1], r[2],
                        r[1] >= 0.0 ? "upper" : "lower");
-  }
 }
 
 void CfdModel::writeSpanLoads() const {
@@ -804,14 +808,7 @@ void CfdModel::writeSpanLoads() const {
                         st.moment.y() / (0.5 * dy * chord * chord),
                         st.force.dot(drag_dir) / (0.5 * dy));
   }
-  if (!measured_cp_.empty()) {
-    std::ofstream m(context_.output_dir / "sections_measured.csv");
-    m << "eta,x/c,z/c,Cp,side\n";
-    for (std::size_t n = 0; n < measured_cp_.size(); ++n)
-      for (const auto& r : measured_cp_[n])
-        m << fmt::format("{:.4f},{:.6f},{:.6f},{:.6f},{}\n", section_eta_[n], r[0], r[1], r[2],
-                         r[1] >= 0.0 ? "upper" : "lower");
-  }
+  writeMeasuredCp(section_eta_);
   std::ofstream cuts(context_.output_dir / "sections.csv");
   cuts << "eta,y [m],x/c,z/c,Cp,side\n";
   for (double eta : section_eta_) {

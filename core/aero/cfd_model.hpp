@@ -91,6 +91,8 @@ class CfdModel final : public AerodynamicModel {
   double forcedPitch(double t) const;
   // 2D: sections.csv (and sections_measured.csv) of the section's wall Cp, plotted as plots/cp.png.
   void writeSectionCp2d() const;
+  // sections_measured.csv: the experiment's zones, one a station at these eta.
+  void writeMeasuredCp(const std::vector<double>& etas) const;
   std::unique_ptr<geometry::WingSurface> wing_;           // the geometry section's wing, or null
   Eigen::Vector3d root_point_ = Eigen::Vector3d::Zero();  // root moments' axes [c]
   std::vector<double> section_eta_{0.2, 0.4, 0.6, 0.8, 0.9, 0.95};

@@ -159,6 +159,12 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
       run_dir / ("subiterations" + tail),
       {"step", "subiterations", "residual first", "residual last", "orders"}, resume_after);
 
+  // The pitch of the history and the progress line [rad]: the structure's and any the
+  // aerodynamic model imposes (a forced oscillation).
+  auto pitchAngle = [&] {
+    return (pitch >= 0 ? loop.structure().q()[std::size_t(pitch)] : 0.0) +
+           loop.loads().prescribed_pitch;
+  };
   RunSummary summary;
   if (resume_after) {
     // The summary is of the whole run: the peak so far is in the rows the history kept.
@@ -177,7 +183,7 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
     const auto qddot = loop.qddot();
     const double t = loop.time();
     const double z = plunge >= 0 ? q[plunge] : 0.0;
-    const double theta = (pitch >= 0 ? q[pitch] : 0.0) + loop.loads().prescribed_pitch;
+    const double theta = pitchAngle();
     const double zdot = plunge >= 0 ? loop.structure().qdot()[std::size_t(plunge)] : 0.0;
     const double alpha = ref.alpha_rad + theta - std::atan(zdot / ref.velocity);
     const double dn = plunge >= 0 ? qddot[plunge] / ref.g : 0.0;
@@ -275,8 +281,7 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
         std::chrono::duration<double>(now - last_progress).count() >= wf.output.progress_every_s) {
       last_progress = now;
       const auto q = loop.structure().q();
-      const double theta =
-          (pitch >= 0 ? q[std::size_t(pitch)] : 0.0) + loop.loads().prescribed_pitch;
+      const double theta = pitchAngle();
       // Wall time so far, per step and left at that pace (of this run's steps, not a resumed
       // run's first part).
       const double elapsed = std::chrono::duration<double>(now - start).count();

@@ -18,6 +18,19 @@ using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
+// What a run leaves: its resolved workflow and a history.
+void writeRunFiles(const std::filesystem::path& run) {
+  std::ofstream(run / kResolvedWorkflowFile) << "case: x\n";
+  std::ofstream(run / kHistoryFile) << "step\n";
+}
+
+// A run directory prepared, written and let go (its lock released), as a finished run leaves it.
+std::filesystem::path finishedRun(const std::filesystem::path& dir) {
+  const auto run = prepareRunDirectory(dir, false);
+  writeRunFiles(run.path);
+  return run.path;
+}
+
 TEST(RunDirectory, ANewOneIsCreated) {
   test::TempDir dir;
   const auto run = prepareRunDirectory(dir.path() / "runs" / "case", false);
@@ -27,13 +40,7 @@ TEST(RunDirectory, ANewOneIsCreated) {
 
 TEST(RunDirectory, AnExistingRunIsRefusedWithoutForceAndClearedWithIt) {
   test::TempDir dir;
-  std::filesystem::path run;
-  {
-    const auto first = prepareRunDirectory(dir.path() / "case", false);
-    run = first.path;
-  }
-  std::ofstream(run / kResolvedWorkflowFile) << "case: x\n";
-  std::ofstream(run / kHistoryFile) << "step\n";
+  const std::filesystem::path run = finishedRun(dir.path() / "case");
   std::filesystem::create_directories(run / "checkpoints");
   std::ofstream(run / "checkpoints" / "step_0000000001.ckpt") << "x";
   std::ofstream(run / "history_quasi_steady.csv") << "step\n";
@@ -77,8 +84,7 @@ TEST(RunDirectory, ForceRemovesOnlyWhatGustwbWrites) {
 TEST(RunDirectory, ALiveRunsDirectoryIsLockedAgainstASecondRun) {
   test::TempDir dir;
   const auto run = prepareRunDirectory(dir.path() / "case", false);
-  std::ofstream(run.path / kResolvedWorkflowFile) << "case: x\n";
-  std::ofstream(run.path / kHistoryFile) << "step\n";
+  writeRunFiles(run.path);
   // Another process (flock is per open file: a second open in this one would conflict too, but
   // a run is another process): --force into it is refused, nothing removed, and its message
   // names this process.
@@ -105,13 +111,7 @@ TEST(RunDirectory, ALiveRunsDirectoryIsLockedAgainstASecondRun) {
 
 TEST(RunDirectory, TheLockGoesWithTheRun) {
   test::TempDir dir;
-  std::filesystem::path path;
-  {
-    const auto run = prepareRunDirectory(dir.path() / "case", false);
-    path = run.path;
-    std::ofstream(path / kResolvedWorkflowFile) << "case: x\n";
-  }
-  EXPECT_NO_THROW(prepareRunDirectory(path, true));
+  EXPECT_NO_THROW(prepareRunDirectory(finishedRun(dir.path() / "case"), true));
 }
 
 }  // namespace
