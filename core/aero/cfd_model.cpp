@@ -220,6 +220,20 @@ ParamSchema CfdModel::schema() {
           "Steady iterations after which the turbulence model's eddy viscosity is held (0: "
           "never): Baldwin-Lomax's switches keep the residual in a limit cycle 4-5 orders down, "
           "and with mu_t held the flow equations converge on");
+  s.choice("far_field_vortex")
+      .oneOf({"auto", "on", "off"})
+      .byDefault("auto")
+      .doc(
+          "The far field's point-vortex correction of a 2D lifting section (Thomas and Salas, "
+          "AIAA J. 24(7), 1986; flow/boundaries.hpp): the far-field state carries the velocity "
+          "of a compressible vortex of the section's circulation, from its current lift. auto: "
+          "on for a 2D grid at a subsonic Mach number, off in 3D; on the 50-chord NACA 0012 "
+          "C-grid at M 0.8 it raises CL by 1.9 %");
+  s.realList("far_field_vortex_centre_chords")
+      .unit("c")
+      .size(2)
+      .byDefault(std::vector<double>{0.25, 0.0})
+      .doc("far_field_vortex: where the vortex sits, (x, z) in grid coordinates (quarter chord)");
   s.choice("implicit_lines")
       .oneOf({"none", "wall_normal"})
       .byDefault("none")
@@ -434,6 +448,18 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
     forced_axis_ = Eigen::Vector3d(a[0], a[1], a[2]);
   }
   three_d_ = !(all_thin && thin >= 0);
+  const std::string vortex = p.string("far_field_vortex");
+  if (vortex == "on" && three_d_)
+    p.fail("far_field_vortex",
+           "the point vortex is a 2D far field's; this grid is 3D (use auto or off)");
+  if (vortex == "on" && reference_.mach >= 1.0)
+    p.fail("far_field_vortex",
+           fmt::format("the point vortex is a subsonic far field's; this case is at M {}",
+                       reference_.mach));
+  if (vortex == "on" || (vortex == "auto" && !three_d_ && reference_.mach < 1.0)) {
+    const auto& c = p.realList("far_field_vortex_centre_chords");
+    solver_->setFarFieldVortex(Eigen::Vector3d(c[0], 0.0, c[1]), reference_area_);
+  }
   if (three_d_ && context.geometry && !context.geometry->stations().empty())
     wing_ = std::make_unique<geometry::WingSurface>(context.geometry->wing);
   if (wing_) {
@@ -597,6 +623,7 @@ void CfdModel::initialize() {
   if (!initial_solution_.empty()) {
     // The cruise of an earlier run on the same grid, taken as it is.
     io::readFlowSolution(initial_solution_, solver_->blocks(), reference_.gamma);
+    solver_->setCirculation(solver_->liftCirculation());
     solver_->evaluateResidual();
     cruise_ =
         flow::wallCoefficients(solver_->blocks(), solver_->boundaries(), solver_->freestream(),
@@ -607,6 +634,7 @@ void CfdModel::initialize() {
   } else {
     steadyCruise();
   }
+  holdCruiseCirculation();
   if (!context_.output_dir.empty())
     io::writeFlowSolution(context_.output_dir / "cruise.flow", solver_->blocks(), flowCondition());
   finishCruise();
@@ -954,6 +982,12 @@ std::string CfdModel::saveState() const {
   return out.bytes();
 }
 
+void CfdModel::holdCruiseCirculation() {
+  // Gamma = L' / (rho V) = CL / 2 over a span x 1 c reference area (2D only); a resumed run takes
+  // it from the checkpoint's cruise CL, bit for bit the value the run it continues held.
+  if (solver_->freestream().vortex.on) solver_->setCirculation(0.5 * cruise_.cl);
+}
+
 void CfdModel::restoreState(const std::string& bytes) {
   io::ByteReader in(bytes, "the flow solver's checkpoint");
   cruise_.cl = in.get<double>();
@@ -963,6 +997,7 @@ void CfdModel::restoreState(const std::string& bytes) {
   std::vector<double> forces = in.getDoubles();
   if (forces.size() != cruise_force_.size()) in.fail("another number of modes");
   cruise_force_ = std::move(forces);
+  holdCruiseCirculation();
   if (in.get<std::uint8_t>() != 0) {
     unsteady_ = makeUnsteady();
     unsteady_->restore(in);

@@ -66,7 +66,9 @@ class CfdModel final : public AerodynamicModel {
   flow::SteadyResult solveSteady(std::FILE* convergence);  // ... its iterations
   void reportCruise(const flow::SteadyResult& result);     // ... its log lines
   void generalizedForces(std::vector<double>& F) const;    // Eq. 5 of the current wall loads [N]
-  void finishCruise();          // the cruise's loads, forces and surface file
+  void finishCruise();  // the cruise's loads, forces and surface file
+  // The far field's point vortex held at the cruise's circulation for the time steps.
+  void holdCruiseCirculation();
   void writeSpanLoads() const;  // 3D with a wing: spanload.csv and sections.csv
   void threeDLoads(flow::Coefficients& k, AeroLoads& loads) const;  // CY, Cl, Cn, root moments
   std::unique_ptr<flow::UnsteadyFlow> makeUnsteady();  // the dual-time solver as configured

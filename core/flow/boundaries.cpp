@@ -87,6 +87,31 @@ Freestream freestream(double mach, double alpha_rad, double gamma) {
   return f;
 }
 
+Freestream farFieldState(const Freestream& inf, const Eigen::Vector3d& x) {
+  const double g = inf.gamma;
+  const double a2_inf = g * inf.p / inf.rho;
+  const double V2_inf = inf.u * inf.u + inf.v * inf.v + inf.w * inf.w;
+  const double M2 = V2_inf / a2_inf;
+  if (!inf.vortex.on || inf.vortex.gamma == 0.0 || M2 >= 1.0) return inf;
+  const double dx = x.x() - inf.vortex.centre.x(), dz = x.z() - inf.vortex.centre.z();
+  const double r = std::hypot(dx, dz);
+  if (r == 0.0) return inf;
+  const double theta = std::atan2(dz, dx), alpha = std::atan2(inf.w, inf.u);
+  const double beta = std::sqrt(1.0 - M2);
+  const double s = std::sin(theta - alpha);
+  // Thomas and Salas (1986): the vortex's velocity in the stretched coordinates.
+  const double q = inf.vortex.gamma * beta / (2.0 * M_PI * r * (1.0 - M2 * s * s));
+  Freestream out = inf;
+  out.u = inf.u + q * std::sin(theta);
+  out.w = inf.w - q * std::cos(theta);
+  // h0 = a^2 / (g - 1) + V^2 / 2 of the freestream; isentropic from it.
+  const double V2 = out.u * out.u + out.v * out.v + out.w * out.w;
+  const double a2 = a2_inf + 0.5 * (g - 1.0) * (V2_inf - V2);
+  out.rho = inf.rho * std::pow(a2 / a2_inf, 1.0 / (g - 1.0));
+  out.p = out.rho * a2 / g;
+  return out;
+}
+
 BoundaryKind boundaryKind(const std::string& name, const std::string& where) {
   if (const auto kind = mesh::boundaryKindNamed(name)) return *kind;
   throw Error(where + ": unknown boundary condition '" + name +
@@ -287,8 +312,9 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf) co
               }
               case BoundaryKind::FarField: {
                 const Eigen::Vector3d S = outwardArea(b, fb.face, a, c);
-                w = farField(w, S.normalized(), outwardNormalSpeed(b, fb.face, a, c, S.norm()),
-                             inf);
+                w = farField(
+                    w, S.normalized(), outwardNormalSpeed(b, fb.face, a, c, S.norm()),
+                    inf.vortex.on ? farFieldState(inf, boundaryFaceCentre(b, fb.face, a, c)) : inf);
                 break;
               }
               case BoundaryKind::Outflow: {

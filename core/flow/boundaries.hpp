@@ -3,7 +3,9 @@
 //
 //   slip wall / symmetry  mirror of the interior, velocity relative to the (moving) face
 //                         reflected about it
-//   far field             characteristic (Riemann invariants of the face-normal flow)
+//   far field             characteristic (Riemann invariants of the face-normal flow), about
+//                         the freestream or, for a 2D lifting section, about the freestream
+//                         plus the compressible point vortex of the section's circulation
 //   extrapolation         the interior cell, zeroth order
 //   outflow               the interior cell with the free-stream pressure (a subsonic outlet:
 //                         the one quantity that comes in), the interior cell where supersonic
@@ -27,13 +29,37 @@ namespace gustwb::flow {
 
 using mesh::BoundaryKind;
 
+// The far field's point vortex of a 2D lifting section (Thomas and Salas, "Far-field boundary
+// conditions for transonic lifting solutions to the Euler equations", AIAA J. 24(7), 1986): at
+// distance r and polar angle theta about `centre`, in the x-z plane, the velocity of a vortex of
+// circulation Gamma in Prandtl-Glauert's stretched coordinates is added to the freestream,
+//
+//   u = u_inf + Gamma beta sin(theta) / (2 pi r (1 - M^2 sin^2(theta - alpha)))
+//   w = w_inf - Gamma beta cos(theta) / (2 pi r (1 - M^2 sin^2(theta - alpha))),
+//
+// beta = sqrt(1 - M^2), and the speed of sound follows from the freestream's total enthalpy, the
+// density and pressure isentropically. The lift's error of a far field at R chords falls from
+// O(c / R) to O((c / R)^2). Gamma = L' / (rho_inf V_inf) (Kutta-Joukowski), L' the lift per unit
+// span, is positive for lift along +z; for subsonic freestreams only (at M >= 1 none is added).
+struct FarFieldVortex {
+  bool on = false;
+  double gamma = 0.0;                                // circulation [V_inf c]
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // [c]
+};
+
 struct Freestream {
   double rho = 1.0, u = 1.0, v = 0.0, w = 0.0, p = 1.0;  // nondimensional
   double gamma = 1.4;
+  // What the far field departs from the uniform state by (the loads' p_inf stays p above).
+  FarFieldVortex vortex;
 };
 
 // rho = 1, |u| = 1 at angle of attack alpha in the x-z plane, p = 1 / (gamma M^2).
 Freestream freestream(double mach, double alpha_rad, double gamma = 1.4);
+
+// The state the far field imposes at point x [c]: the freestream, plus the point vortex when it is
+// on (nondimensional, as Freestream; gamma and the vortex carried over unchanged).
+Freestream farFieldState(const Freestream& inf, const Eigen::Vector3d& x);
 
 using mesh::FaceKinds;  // per block, by position in the list
 

@@ -152,6 +152,8 @@ void Multigrid::followFinest() {
 }
 
 double Multigrid::cycle(double cfl, double omega) {
+  // The coarse levels' far fields carry the finest level's point vortex.
+  for (auto& c : coarse_) c->setCirculation(finest_.freestream().vortex.gamma);
   finest_.evaluateResidual();
   const double norm = finest_.residualNorm();
   finest_.relax(cfl, omega);

@@ -88,6 +88,21 @@ void FlowSolver::setImplicitLines(bool on) {
   }
 }
 
+void FlowSolver::setFarFieldVortex(const Eigen::Vector3d& centre, double span) {
+  freestream_.vortex.on = true;
+  freestream_.vortex.centre = centre;
+  vortex_span_ = span;
+}
+
+double FlowSolver::liftCirculation() const {
+  if (!freestream_.vortex.on) return 0.0;
+  const double alpha = std::atan2(freestream_.w, freestream_.u);
+  // The coefficients over an area of span x 1 c are L' / q_inf, q_inf = 1/2: Gamma = CL / 2.
+  return 0.5 * wallCoefficients(blocks_, boundaries_, freestream_, alpha, vortex_span_,
+                                Eigen::Vector3d::Zero(), viscous())
+                   .cl;
+}
+
 void FlowSolver::setTurbulence(const TurbulenceModel& model) {
   turbulence_ = &model;
   eddy_.emplace(model, viscous_->settings());
@@ -248,6 +263,7 @@ SteadyResult FlowSolver::solveSteady(const SteadySettings& s,
     const double ramp =
         s.ramp_iterations > 0 ? std::min(1.0, double(it) / double(s.ramp_iterations)) : 1.0;
     const double cfl = s.cfl_start * std::pow(s.cfl / s.cfl_start, ramp);
+    if (freestream_.vortex.on) setCirculation(liftCirculation());
     const double r = multigrid ? multigrid->cycle(cfl, s.omega) : iterate(cfl, s.omega);
     result.residuals.push_back(r);
     result.iterations = it + 1;

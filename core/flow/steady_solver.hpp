@@ -90,6 +90,16 @@ class FlowSolver {
   // Hold the eddy viscosity where it is (true) or let the model update it every residual.
   void freezeEddyViscosity(bool frozen) { eddy_frozen_ = frozen; }
 
+  // The far field's point vortex (flow/boundaries.hpp) about `centre` [c], for a 2D grid `span`
+  // [c] wide. While solveSteady runs, each iteration sets its circulation from the walls' lift,
+  // Gamma = L' / (rho_inf V_inf); otherwise it stays as set (a time-accurate run holds the
+  // cruise's: by Kelvin's theorem the bound circulation gained in a gust is shed into the wake,
+  // which stays inside the far field, so the far field's vortex does not change).
+  void setFarFieldVortex(const Eigen::Vector3d& centre, double span);
+  void setCirculation(double gamma) { freestream_.vortex.gamma = gamma; }
+  // Gamma from the walls' lift per unit span [V_inf c] (0 without a far-field vortex).
+  double liftCirculation() const;
+
   const FluxScheme& flux() const { return flux_; }
   const std::vector<FaceKinds>& faceKinds() const { return kinds_; }
   Reconstruction reconstruction() const { return reconstruction_; }
@@ -113,6 +123,7 @@ class FlowSolver {
   std::optional<EddyViscosity> eddy_;
   bool eddy_frozen_ = false;
   bool implicit_lines_ = false;
+  double vortex_span_ = 1.0;  // [c]
 
   // The direction normal to block bi's wall faces, else to its symmetry faces, else its last
   // direction with cells.
