@@ -44,6 +44,7 @@ add_executable(unit_tests
   unit/plot3d_test.cpp
   unit/metrics_test.cpp
   unit/naca_c_grid_test.cpp
+  unit/far_field_vortex_test.cpp
   unit/wing_grid_test.cpp
   unit/body_wrap_test.cpp
   unit/grid_files_test.cpp
@@ -101,6 +102,7 @@ gtest_discover_tests(workflow_error_tests DISCOVERY_MODE PRE_TEST)
 # Every shipped workflow is checked and run end to end (practice: examples run in CI).
 set(shipped_workflows
   naca0012_euler_m08
+  naca0012_grid_study
   naca0012_sharp_edged_gust
   naca0012_pitching_agard_ct5
   naca0012_free_plunge_1mcos
@@ -130,10 +132,52 @@ add_test(NAME workflow.files.rae2822_case9.plots
 set_tests_properties(workflow.files.rae2822_case9.plots PROPERTIES
   DEPENDS workflow.run.rae2822_case9
   PASS_REGULAR_EXPRESSION "eta,x/c,z/c,Cp,side\n0[.]0000,0[.]000200,0[.]000000,0[.]376100,upper")
-# The sharp-edged gust's lift at its last step, as its header states it (0.04405 at t = 15 c/V,
-# rising towards the steady 0.0473).
+# The shipped M 0.8 case on its 50-chord grid: within 2 % (CL) and 3 % (CD) of the grid-converged
+# values of the study below (issue 20), converged 10 orders.
+add_test(NAME workflow.files.naca0012_euler_m08.cl
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_euler_m08/convergence.csv CL
+                 0.34957 0.36384)
+add_test(NAME workflow.files.naca0012_euler_m08.cd
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_euler_m08/convergence.csv CD
+                 0.022029 0.023391)
+set_tests_properties(workflow.files.naca0012_euler_m08.cl workflow.files.naca0012_euler_m08.cd
+                     PROPERTIES DEPENDS workflow.run.naca0012_euler_m08)
+# The grid study (docs/naca0012_grid_study.md): refinement 0 is the shipped workflow as it is, 1
+# the next level; both against the table of the hand-run family and its Richardson values.
+add_test(NAME workflow.run.naca0012_grid_study_r1
+         COMMAND gustwb run ${PROJECT_SOURCE_DIR}/workflows/naca0012_grid_study.yaml
+                 --set aerodynamics.grid.refinement=1 --set aerodynamics.multigrid_levels=5
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_grid_study_r1 --force)
+set_tests_properties(workflow.run.naca0012_grid_study_r1 PROPERTIES
+  PASS_REGULAR_EXPRESSION "residual fell 1[2-9][.][0-9]+ orders")
+set_tests_properties(workflow.run.naca0012_grid_study PROPERTIES
+  PASS_REGULAR_EXPRESSION "residual fell 1[2-9][.][0-9]+ orders")
+add_test(NAME workflow.files.naca0012_grid_study.richardson
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/grid_study_check.sh
+                 ${PROJECT_SOURCE_DIR}/share/verification/naca0012_grid_study.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_grid_study
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_grid_study_r1)
+set_tests_properties(workflow.files.naca0012_grid_study.richardson PROPERTIES
+  DEPENDS "workflow.run.naca0012_grid_study;workflow.run.naca0012_grid_study_r1")
+# The generator's default grid makes less than one count of spurious drag in a subcritical
+# inviscid flow (tests/verification/naca0012_subcritical_drag.yaml).
+add_test(NAME workflow.run.naca0012_subcritical_drag
+         COMMAND gustwb run ${CMAKE_CURRENT_SOURCE_DIR}/verification/naca0012_subcritical_drag.yaml
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_subcritical_drag --force)
+set_tests_properties(workflow.run.naca0012_subcritical_drag PROPERTIES
+  PASS_REGULAR_EXPRESSION "residual fell 1[2-9][.][0-9]+ orders")
+add_test(NAME workflow.files.naca0012_subcritical_drag.cd
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_subcritical_drag/convergence.csv CD
+                 -0.0001 0.0001)
+set_tests_properties(workflow.files.naca0012_subcritical_drag.cd PROPERTIES
+  DEPENDS workflow.run.naca0012_subcritical_drag)
+# The sharp-edged gust's lift at its last step, as its header states it (0.04389 at t = 15 c/V,
+# rising towards the steady 0.0475).
 set_tests_properties(workflow.run.naca0012_sharp_edged_gust PROPERTIES
-  PASS_REGULAR_EXPRESSION "step 300/300 +t = 15[.]000 c/V[^\n]*CL = 0[.]0440[4-6]")
+  PASS_REGULAR_EXPRESSION "step 300/300 +t = 15[.]000 c/V[^\n]*CL = 0[.]04(38[89]|390)")
 # The forced pitch of AGARD CT5 (2.51 deg) is in the history's theta and alpha (it was 0 there).
 add_test(NAME workflow.files.naca0012_pitching_agard_ct5.theta
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/column_range.sh

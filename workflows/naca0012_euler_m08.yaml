@@ -1,7 +1,13 @@
 # NACA 0012 at M 0.8, alpha 1.25 deg, inviscid (AGARD AR-211 test case 1): the steady Euler
 # solution on a generated 257 x 65 C-grid whose far field is 50 chords away, with the paper's
-# modified HLLEW flux, third-order MUSCL and LU-SGS. The aerofoil is held fixed and the air is
-# still (no structure, no gust): time.steps = 0 asks for the steady (cruise) solution only.
+# modified HLLEW flux, third-order MUSCL and LU-SGS. The section is Vassberg and Jameson's (the
+# NACA 0012 equation extended to a sharp trailing edge at x = 1.0089304, reference chord 1) and
+# the far field carries the point vortex of the section's lift (far_field_vortex: auto), so the
+# loads compare with their grid-converged values (J. Aircraft 47(4), 2010): CL 0.3548, CD 0.02329,
+# Cm -0.0389 here against 0.3516-0.3562, 0.02268-0.02269, -0.0378 to -0.0388 (CFL3D and FLO82
+# with the correction), and against gustwb's own grid-converged 0.3567, 0.02271
+# (docs/naca0012_grid_study.md). The aerofoil is held fixed and the air is still (no structure,
+# no gust): time.steps = 0 asks for the steady (cruise) solution only.
 #
 #   gustwb run workflows/naca0012_euler_m08.yaml
 #
@@ -21,9 +27,10 @@ aerodynamics:
   grid:
     generator: naca_c_grid
     naca: "0012"
+    trailing_edge: sharp
     points_around: 257
     points_normal: 65
-    points_wake: 41
+    points_wake: 25
     far_field_chords: 50
     wall_spacing_chords: 0.002
   flux:
@@ -31,6 +38,7 @@ aerodynamics:
   reconstruction: muscl3
   steady_iterations: 3000        # multigrid cycles
   multigrid_levels: 4
+  multigrid_damping: 0.5         # at 0.7 the weak lower-surface shock holds the residual at 1e-2
   residual_drop: 10
 time:
   dt: 0.05

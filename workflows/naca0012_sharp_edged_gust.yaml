@@ -7,12 +7,14 @@
 #   gustwb run workflows/naca0012_sharp_edged_gust.yaml
 #
 # history.csv has CL(t), rising towards gustwb's own steady lift at the gust's angle (0.336737
-# deg): CL 0.0473, a steady run of this workflow with --set reference.alpha_deg=0.336737 --set
-# time.steps=0 (273 cycles, 6 orders; commit 234aef6, the 2-core development machine), a slope
-# of 8.05 per rad for the 12 % section at M 0.5. At t = 15 c/V (the last step) CL is 0.04405, 93 %
-# of it (CI holds 0.04404-0.04406). The flat plate's 2 pi / sqrt(1 - M^2) x 0.00588 rad = 0.0427
-# is not the limit: the run passes it at t = 11.55 c/V. subiterations.csv has each step's
-# convergence.
+# deg): CL 0.0475, a steady run of this workflow with --set reference.alpha_deg=0.336737 --set
+# time.steps=0 (224 cycles, 6 orders; the generator's grid of issue 20, far-field line ends along
+# the wall normals), a slope of 8.08 per rad for the 12 % section at M 0.5. At t = 15 c/V (the
+# last step) CL is 0.04389, 92 % of it (CI holds 0.04388-0.04390). The flat plate's
+# 2 pi / sqrt(1 - M^2) x 0.00588 rad = 0.0427 is not the limit: the run passes it at t = 11.8 c/V.
+# The far field's point vortex is held at the cruise's circulation (zero at alpha 0) through the
+# gust: the circulation the gust adds is shed into the wake, inside the far field.
+# subiterations.csv has each step's convergence.
 case: naca0012_sharp_edged_gust
 reference:
   mach: 0.5

@@ -38,6 +38,7 @@ aerodynamics:
     orthogonal_wall_chords: 0.3
     far_field_follows_normals: 1   # evenly spaced far-field ends: CL 0.865, CD 0.0275
     wake_spacing_ratio: 1e4
+    wake_aspect_ratio: 0           # the viscous wake's first cells as thin as the wall's
   flux: {plugin: hllew}
   viscous:
     turbulence: {plugin: baldwin_lomax}

@@ -143,9 +143,16 @@ CGridPlane cGridPlane(const std::vector<Eigen::Vector3d>& section, const CGridPl
   for (std::size_t j = 0; j < nj; ++j) {
     const double length = (outer[j] - inner[j]).norm();
     const bool wake = j < nw - 1 || j > nw - 1 + n_section - 1;
-    const double spacing =
+    double spacing =
         wake ? s.wall_spacing * std::pow(s.wake_spacing_ratio, (inner[j].x() - 1.0) / wake_length)
              : s.wall_spacing;
+    if (wake && s.wake_aspect_ratio > 0.0) {
+      // The cut's cell length at j: the mean of its intervals along the cut (one at the ends).
+      const double before = j > 0 ? (inner[j] - inner[j - 1]).norm() : 0.0;
+      const double after = j + 1 < nj ? (inner[j + 1] - inner[j]).norm() : 0.0;
+      const double dx = j > 0 && j + 1 < nj ? 0.5 * (before + after) : before + after;
+      spacing = std::max(spacing, std::min(dx / s.wake_aspect_ratio, 0.25 * length));
+    }
     const double delta = tanhDelta(spacing / length, nk - 1);
     for (std::size_t k = 0; k < nk; ++k) {
       const double xi = k == 0        ? 0.0

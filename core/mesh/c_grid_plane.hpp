@@ -25,6 +25,9 @@ struct CGridPlaneSettings {
   // The first cell's height on the wake cuts grows from wall_spacing at the trailing edge to
   // this many times it at the outflow, geometrically in x (1: the same everywhere).
   double wake_spacing_ratio = 1.0;
+  // And at least the wake cut's cell length over this (0: no bound): the cells along the cut,
+  // coupled across it only explicitly by LU-SGS, are kept from becoming needles.
+  double wake_aspect_ratio = 0.0;
   // Over this distance from the wall [c] the grid lines leave it along its normal and then
   // bend smoothly onto the straight line to the far field (0: straight lines throughout).
   double orthogonal_wall = 0.0;

@@ -48,6 +48,23 @@ ParamSchema gridSchema() {
       .above(0.0)
       .doc("The grid file's length unit in chords (1: the file is in chords)");
   s.string("naca").byDefault("0012").doc("naca_c_grid: the 4-digit designation, as \"0012\"");
+  s.choice("trailing_edge")
+      .oneOf({"closed", "sharp"})
+      .byDefault("closed")
+      .doc(
+          "naca_c_grid: the thickness form's trailing edge: closed (x^4 coefficient -0.1036, "
+          "edge at x = 1) or sharp (the original -0.1015 extended to where the thickness "
+          "vanishes, x = 1.0089304 c, the reference chord staying 1: Vassberg and Jameson's "
+          "grid-convergence section, J. Aircraft 47(4), 2010)");
+  s.integer("refinement")
+      .unit("-")
+      .byDefault(0)
+      .atLeast(-4)
+      .atMost(4)
+      .doc(
+          "naca_c_grid, airfoil_c_grid: 2^r times the intervals of points_around, points_normal "
+          "and points_wake, and the wall spacing over 2^r (0: as given): a grid family a factor "
+          "2 apart from one key, for a Richardson study");
   s.integer("points_around")
       .unit("-")
       .byDefault(257)
@@ -62,7 +79,7 @@ ParamSchema gridSchema() {
       .doc("naca_c_grid: points from the wall to the far field");
   s.integer("points_wake")
       .unit("-")
-      .byDefault(41)
+      .byDefault(25)
       .atLeast(3)
       .doc("naca_c_grid: points on each wake cut, the trailing edge included");
   s.real("far_field_chords")
@@ -86,24 +103,36 @@ ParamSchema gridSchema() {
           "geometrically from the wall's at the trailing edge to this many times it at the "
           "outflow (for viscous grids, whose wall spacing would make the far wake's cells "
           "needles)");
-  s.real("orthogonal_wall_chords")
-      .unit("c")
-      .byDefault(0.0)
+  s.real("wake_aspect_ratio")
+      .unit("-")
+      .byDefault(200.0)
       .atLeast(0.0)
       .doc(
-          "naca_c_grid, airfoil_c_grid: over this distance from the wall the grid lines leave "
-          "it along its normal before bending onto straight lines to the far field (0: straight "
-          "lines; give a few boundary-layer thicknesses for a viscous grid)");
+          "naca_c_grid, airfoil_c_grid: the first cell's height on the wake cuts is at least "
+          "the cut's cell length over this (0: no bound, the wall spacing and "
+          "wake_spacing_ratio alone). LU-SGS couples the cells on either side of the cut only "
+          "explicitly; at 0 they reach aspect ratios of 1e4 and the NACA 0012 at M 0.5, alpha "
+          "0, falls 8.2 orders in 3000 cycles, at 200 it falls 12 in 1261");
+  s.real("orthogonal_wall_chords")
+      .unit("c")
+      .optional()
+      .atLeast(0.0)
+      .doc(
+          "Over this distance from the wall the grid lines leave it along its normal before "
+          "bending onto straight lines to the far field (0: straight lines; give a few "
+          "boundary-layer thicknesses for a viscous grid). Absent: 0.1 for naca_c_grid and "
+          "airfoil_c_grid, 0 for wing_c_h");
   s.real("far_field_follows_normals")
       .unit("-")
-      .byDefault(0.0)
+      .optional()
       .atLeast(0.0)
       .atMost(1.0)
       .doc(
-          "naca_c_grid, airfoil_c_grid: where the section's grid lines end on the far-field "
-          "circle, from 0 (evenly by index: lines from the front of the section lean forward, "
-          "47 deg off the wall normal at mid-chord) to 1 (where the wall normal points: within "
-          "9-12 deg of it over 10-90 % chord)");
+          "Where the section's grid lines end on the far-field circle, from 0 (evenly by index: "
+          "lines from the front of the section lean forward, 47 deg off the wall normal at "
+          "mid-chord) to 1 (where the wall normal points: within 9-12 deg of it over 10-90 % "
+          "chord). Absent: 1 for naca_c_grid and airfoil_c_grid (at 0 the skewed cells gave the "
+          "NACA 0012 at M 0.5, alpha 0, 25 counts of drag instead of 0.6), 0 for wing_c_h");
   s.real("wall_y_plus")
       .unit("-")
       .optional()
@@ -270,12 +299,14 @@ GridSet buildGrid(const ParamSet& p, const GridRequest& r) {
     w.cells_beyond_tip = std::size_t(g.integer("cells_beyond_tip"));
     w.far_field_root_chords = g.real("far_field_root_chords");
     w.tip_spacing_fraction = g.real("tip_spacing");
-    w.far_field_follow = g.real("far_field_follows_normals");
+    w.far_field_follow =
+        g.has("far_field_follows_normals") ? g.real("far_field_follows_normals") : 0.0;
     w.wake_spacing_ratio = g.real("wake_spacing_ratio");
     const double c = r.reference->chord;  // [m] per chord
     w.wall_spacing_fine = wall_spacing * c;
     w.orthogonal_wall_root_chords =
-        g.real("orthogonal_wall_chords") * c / r.geometry->stations().front().chord;
+        (g.has("orthogonal_wall_chords") ? g.real("orthogonal_wall_chords") : 0.0) * c /
+        r.geometry->stations().front().chord;
     try {
       out = wingCHGrid(*r.geometry, w);
     } catch (const Error& e) {
@@ -290,6 +321,8 @@ GridSet buildGrid(const ParamSet& p, const GridRequest& r) {
   } else if (generate) {
     NacaCGridSettings n;
     n.naca = g.string("naca");
+    n.trailing_edge =
+        g.string("trailing_edge") == "sharp" ? NacaTrailingEdge::Sharp : NacaTrailingEdge::Closed;
     std::optional<SectionTable> section;
     if (g.string("generator") == "airfoil_c_grid") {
       if (!g.has("section_file")) g.fail("generator", "airfoil_c_grid needs section_file");
@@ -299,17 +332,37 @@ GridSet buildGrid(const ParamSet& p, const GridRequest& r) {
         g.fail("section_file", e.what());
       }
       n.section = &*section;
+      if (n.trailing_edge == NacaTrailingEdge::Sharp)
+        g.fail("trailing_edge",
+               "trailing_edge is for generator naca_c_grid (a section file gives its own)");
     } else if (g.has("section_file")) {
       g.fail("section_file", "section_file is for generator airfoil_c_grid");
     }
-    n.points_around = std::size_t(g.integer("points_around"));
-    n.points_normal = std::size_t(g.integer("points_normal"));
-    n.points_wake = std::size_t(g.integer("points_wake"));
+    // A refinement r doubles (r > 0) or halves (r < 0) the intervals in both directions r times
+    // and scales the wall spacing alike: one key for a grid family a factor 2 apart.
+    const long r = g.integer("refinement");
+    auto refined = [&](const char* key) {
+      const long n_points = g.integer(key);
+      const long intervals = n_points - 1;
+      if (r < 0 && intervals % (1L << -r) != 0)
+        g.fail("refinement", fmt::format("refinement {} needs {} - 1 = {} divisible by {}", r, key,
+                                         intervals, 1L << -r));
+      const long n_refined = r >= 0 ? intervals * (1L << r) + 1 : intervals / (1L << -r) + 1;
+      if (n_refined > 16385)
+        g.fail("refinement",
+               fmt::format("refinement {} makes {} {} points (at most 16385)", r, key, n_refined));
+      return std::size_t(n_refined);
+    };
+    n.points_around = refined("points_around");
+    n.points_normal = refined("points_normal");
+    n.points_wake = refined("points_wake");
     n.far_field = g.real("far_field_chords");
-    n.wall_spacing = wall_spacing;
+    n.wall_spacing = std::ldexp(wall_spacing, -int(r));
     n.wake_spacing_ratio = g.real("wake_spacing_ratio");
-    n.orthogonal_wall = g.real("orthogonal_wall_chords");
-    n.far_field_follow = g.real("far_field_follows_normals");
+    n.wake_aspect_ratio = g.real("wake_aspect_ratio");
+    n.orthogonal_wall = g.has("orthogonal_wall_chords") ? g.real("orthogonal_wall_chords") : 0.1;
+    n.far_field_follow =
+        g.has("far_field_follows_normals") ? g.real("far_field_follows_normals") : 1.0;
     try {
       out.add(nacaCGrid(n), nacaCGridBoundaries(), "section");
     } catch (const Error& e) {

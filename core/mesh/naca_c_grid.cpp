@@ -30,11 +30,14 @@ Naca4 parse(const std::string& naca) {
 
 }  // namespace
 
-Eigen::Vector3d nacaSurface(const std::string& naca, double x, int side) {
+Eigen::Vector3d nacaSurface(const std::string& naca, double x, int side,
+                            NacaTrailingEdge trailing_edge) {
   const Naca4 n = parse(naca);
-  const double yt = 5.0 * n.t *
-                    (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x + 0.2843 * x * x * x -
-                     0.1036 * x * x * x * x);
+  const double a4 = trailing_edge == NacaTrailingEdge::Sharp ? -0.1015 : -0.1036;
+  // Beyond the sharp edge's x = 1.0089304 the polynomial turns negative (round-off at the edge).
+  const double yt = std::max(0.0, 5.0 * n.t *
+                                      (0.2969 * std::sqrt(x) - 0.1260 * x - 0.3516 * x * x +
+                                       0.2843 * x * x * x + a4 * x * x * x * x));
   double yc = 0.0, slope = 0.0;
   if (n.m > 0.0) {
     if (x < n.p) {
@@ -49,8 +52,16 @@ Eigen::Vector3d nacaSurface(const std::string& naca, double x, int side) {
   return {x - side * yt * std::sin(theta), 0.0, yc + side * yt * std::cos(theta)};
 }
 
-StructuredBlock nacaCGrid(const NacaCGridSettings& s) {
-  if (!s.section) parse(s.naca);
+StructuredBlock nacaCGrid(const NacaCGridSettings& settings) {
+  if (!settings.section) parse(settings.naca);
+  // The plane is built in the section's own chord (trailing edge at x = 1) and scaled by its
+  // length te [c] at the end; lengths given in reference chords are divided by it here.
+  const bool sharp = !settings.section && settings.trailing_edge == NacaTrailingEdge::Sharp;
+  const double te = sharp ? kSharpTrailingEdgeX : 1.0;
+  NacaCGridSettings s = settings;
+  s.far_field /= te;
+  s.wall_spacing /= te;
+  if (s.orthogonal_wall > 0.0) s.orthogonal_wall /= te;
   const std::size_t nj = s.points_around, nk = s.points_normal, nw = s.points_wake;
   if (nj % 2 == 0)
     throw Error(
@@ -70,9 +81,11 @@ StructuredBlock nacaCGrid(const NacaCGridSettings& s) {
     const bool lower = m < half;
     const double u = lower ? double(half - m) / double(half) : double(m - half) / double(half);
     const double x = 0.5 * (1.0 - std::cos(std::numbers::pi * u));
-    inner[nw - 1 + m] = m == half   ? Eigen::Vector3d::Zero()
-                        : s.section ? s.section->surface(x, lower ? -1 : 1)
-                                    : nacaSurface(s.naca, x, lower ? -1 : 1);
+    inner[nw - 1 + m] =
+        m == half ? Eigen::Vector3d::Zero()
+        : s.section
+            ? s.section->surface(x, lower ? -1 : 1)
+            : Eigen::Vector3d(nacaSurface(s.naca, te * x, lower ? -1 : 1, s.trailing_edge) / te);
   }
   inner[nw - 1] = inner[nw - 1 + n_section - 1] = Eigen::Vector3d(1.0, 0.0, 0.0);
   const CGridPlane plane =
@@ -88,9 +101,9 @@ StructuredBlock nacaCGrid(const NacaCGridSettings& s) {
       for (std::size_t i = 0; i < 2; ++i) {
         const Eigen::Vector3d& x = plane.at(j, k);
         const std::size_t n = b.index(i, j, k);
-        b.x[n] = x.x();
+        b.x[n] = te * x.x();
         b.y[n] = -double(i);
-        b.z[n] = x.z();
+        b.z[n] = te * x.z();
       }
   return b;
 }

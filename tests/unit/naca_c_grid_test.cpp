@@ -24,6 +24,30 @@ TEST(NacaSection, ThicknessAndCamberOfTheFourDigitFormula) {
   EXPECT_NEAR(0.5 * (upper + lower), 0.02, 1e-12);
 }
 
+TEST(NacaSection, TheSharpFormEndsWhereTheOriginalThicknessVanishes) {
+  // Vassberg and Jameson (2010): the -0.1015 equation, 0.126 % thick at x = 1 (half thickness
+  // 0.6 * 0.0021 = 0.00126), closed at x = 1.0089304 with an included angle of 16.15 deg.
+  EXPECT_NEAR(nacaSurface("0012", 1.0, 1, NacaTrailingEdge::Sharp).z(), 0.00126, 1e-6);
+  EXPECT_NEAR(nacaSurface("0012", kSharpTrailingEdgeX, 1, NacaTrailingEdge::Sharp).z(), 0.0, 1e-7);
+  auto z = [](double x) { return nacaSurface("0012", x, 1, NacaTrailingEdge::Sharp).z(); };
+  const double h = 1e-6, x = kSharpTrailingEdgeX - 2.0 * h;
+  const double slope = (z(x) - z(x + h)) / h;
+  EXPECT_NEAR(2.0 * std::atan(slope) * 180.0 / M_PI, 16.15, 0.01);
+  // Ahead of the edge the two forms differ by 0.6 * 0.0021 x^4 at most.
+  EXPECT_NEAR(
+      nacaSurface("0012", 0.5, 1, NacaTrailingEdge::Sharp).z() - nacaSurface("0012", 0.5, 1).z(),
+      0.6 * 0.0021 * 0.0625, 1e-12);
+
+  // The grid's trailing edge lies at x = 1.0089304 and the lengths stay in reference chords.
+  NacaCGridSettings s;
+  s.trailing_edge = NacaTrailingEdge::Sharp;
+  const StructuredBlock g = nacaCGrid(s);
+  EXPECT_NEAR(g.point(0, 40, 0).x(), kSharpTrailingEdgeX, 1e-12);
+  EXPECT_EQ(g.point(0, 40, 0), g.point(0, 216, 0));
+  EXPECT_NEAR((g.point(0, 160, 1) - g.point(0, 160, 0)).norm(), 2e-3, 1e-9);
+  EXPECT_NEAR(g.point(0, 0, 0).x(), kSharpTrailingEdgeX + 50.0, 1e-9);  // the outflow plane
+}
+
 TEST(NacaCGrid, TopologyFarFieldAndWallSpacing) {
   const NacaCGridSettings s;  // 257 x 65, 41 wake points, 50 chords, 2e-3 at the wall
   const StructuredBlock g = nacaCGrid(s);
