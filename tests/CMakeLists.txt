@@ -133,15 +133,15 @@ set_tests_properties(workflow.files.rae2822_case9.plots PROPERTIES
   DEPENDS workflow.run.rae2822_case9
   PASS_REGULAR_EXPRESSION "eta,x/c,z/c,Cp,side\n0[.]0000,0[.]000200,0[.]000000,0[.]376100,upper")
 # The shipped M 0.8 case on its 50-chord grid: within 2 % (CL) and 3 % (CD) of the grid-converged
-# values of the study below (issue 20), converged 10 orders.
+# values of the study below (issue 20: 0.356371 and 0.022753), converged 10 orders.
 add_test(NAME workflow.files.naca0012_euler_m08.cl
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_euler_m08/convergence.csv CL
-                 0.34957 0.36384)
+                 0.349244 0.363498)
 add_test(NAME workflow.files.naca0012_euler_m08.cd
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_euler_m08/convergence.csv CD
-                 0.022029 0.023391)
+                 0.022070 0.023436)
 set_tests_properties(workflow.files.naca0012_euler_m08.cl workflow.files.naca0012_euler_m08.cd
                      PROPERTIES DEPENDS workflow.run.naca0012_euler_m08)
 # The grid study (docs/naca0012_grid_study.md): refinement 0 is the shipped workflow as it is, 1

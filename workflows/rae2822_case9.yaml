@@ -11,12 +11,14 @@
 # LU-SGS takes the wall-normal lines implicitly (the wake's lines joined through the cut): 1500
 # single-grid iterations with the model live, then the eddy viscosity held (Baldwin-Lomax's
 # switches otherwise keep the residual in a limit cycle 2-4 orders down) and 3-level V-cycles to
-# a 10-order drop, 4097 iterations in all (4222 in the portable build; point LU-SGS stalls 4.4
-# orders down; lines on one grid need 10718 iterations). Measured (issue 5): CL 0.783, CD 0.0165, Cm -0.097 against the
-# experiment's 0.803, 0.0168, -0.099 (2.5, 1.8 and 2.4 % low); the upper-surface shock's steepest
-# rise at 57.1 % chord against the experiment's 56.3 %, Cp within an RMS of 0.062 of its 52
-# upper taps (share/experiments/rae2822_case9_cp_upper.dat; ctest checks both). surface.csv has
-# Cp and the skin friction along the section; the log names the cell with the largest residual.
+# a 10-order drop, 4734 iterations in all (point LU-SGS stalls 4.4 orders down; lines on one grid
+# need 10718 iterations). The far field carries the point vortex of the section's lift
+# (far_field_vortex: auto; issue 20). Measured: CL 0.794, CD 0.0163, Cm -0.097 against the
+# experiment's 0.803, 0.0168, -0.099 (1.1, 3.2 and 2.2 % low; without the vortex 0.783, 0.0165,
+# -0.097); the upper-surface shock's steepest rise at 57.1 % chord against the experiment's
+# 56.3 %, Cp within an RMS of 0.063 of its 52 upper taps
+# (share/experiments/rae2822_case9_cp_upper.dat; ctest checks both). surface.csv has Cp and the
+# skin friction along the section; the log names the cell with the largest residual.
 case: rae2822_case9
 reference:
   mach: 0.734
