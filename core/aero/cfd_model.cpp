@@ -227,8 +227,9 @@ ParamSchema CfdModel::schema() {
           "The far field's point-vortex correction of a 2D lifting section (Thomas and Salas, "
           "AIAA J. 24(7), 1986; flow/boundaries.hpp): the far-field state carries the velocity "
           "of a compressible vortex of the section's circulation, from its current lift. auto: "
-          "on for a 2D grid at a subsonic Mach number, off in 3D; on the 50-chord NACA 0012 "
-          "C-grid at M 0.8 it raises CL by 1.9 %");
+          "on for a 2D grid at a subsonic Mach number, off in 3D. On the NACA 0012 at M 0.8 it "
+          "raises CL by 5.3 % on the shared 25-chord grid, 2.4 % on a 50-chord one, 0.8 % at "
+          "150 chords");
   s.realList("far_field_vortex_centre_chords")
       .unit("c")
       .size(2)
