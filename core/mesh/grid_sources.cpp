@@ -16,6 +16,12 @@
 
 namespace gustwb::mesh {
 
+namespace {
+// The largest turn of the wall normal between neighbouring section points [deg] at which the 2D
+// generators' default lines follow the normals.
+constexpr double kLargestFollowedTurnDeg = 20.0;
+}  // namespace
+
 ParamSchema gridSchema() {
   ParamSchema s;
   s.choice("generator")
@@ -121,7 +127,8 @@ ParamSchema gridSchema() {
           "Over this distance from the wall the grid lines leave it along its normal before "
           "bending onto straight lines to the far field (0: straight lines; give a few "
           "boundary-layer thicknesses for a viscous grid). Absent: 0.1 for naca_c_grid and "
-          "airfoil_c_grid, 0 for wing_c_h");
+          "airfoil_c_grid (0 on a section whose wall normal turns more than 20 deg from one "
+          "point to the next: too few points round its leading edge), 0 for wing_c_h");
   s.real("far_field_follows_normals")
       .unit("-")
       .optional()
@@ -132,7 +139,8 @@ ParamSchema gridSchema() {
           "lines from the front of the section lean forward, 47 deg off the wall normal at "
           "mid-chord) to 1 (where the wall normal points: within 9-12 deg of it over 10-90 % "
           "chord). Absent: 1 for naca_c_grid and airfoil_c_grid (at 0 the skewed cells gave the "
-          "NACA 0012 at M 0.5, alpha 0, 25 counts of drag instead of 0.6), 0 for wing_c_h");
+          "NACA 0012 at M 0.5, alpha 0, 25 counts of drag instead of 0.6; 0 on a section whose "
+          "wall normal turns more than 20 deg from one point to the next), 0 for wing_c_h");
   s.real("wall_y_plus")
       .unit("-")
       .optional()
@@ -340,29 +348,51 @@ GridSet buildGrid(const ParamSet& p, const GridRequest& r) {
     }
     // A refinement r doubles (r > 0) or halves (r < 0) the intervals in both directions r times
     // and scales the wall spacing alike: one key for a grid family a factor 2 apart.
-    const long r = g.integer("refinement");
+    const long refine = g.integer("refinement");
     auto refined = [&](const char* key) {
       const long n_points = g.integer(key);
       const long intervals = n_points - 1;
-      if (r < 0 && intervals % (1L << -r) != 0)
-        g.fail("refinement", fmt::format("refinement {} needs {} - 1 = {} divisible by {}", r, key,
-                                         intervals, 1L << -r));
-      const long n_refined = r >= 0 ? intervals * (1L << r) + 1 : intervals / (1L << -r) + 1;
+      if (refine < 0 && intervals % (1L << -refine) != 0)
+        g.fail("refinement", fmt::format("refinement {} needs {} - 1 = {} divisible by {}", refine,
+                                         key, intervals, 1L << -refine));
+      const long n_refined =
+          refine >= 0 ? intervals * (1L << refine) + 1 : intervals / (1L << -refine) + 1;
       if (n_refined > 16385)
-        g.fail("refinement",
-               fmt::format("refinement {} makes {} {} points (at most 16385)", r, key, n_refined));
+        g.fail("refinement", fmt::format("refinement {} makes {} {} points (at most 16385)", refine,
+                                         key, n_refined));
       return std::size_t(n_refined);
     };
     n.points_around = refined("points_around");
     n.points_normal = refined("points_normal");
     n.points_wake = refined("points_wake");
     n.far_field = g.real("far_field_chords");
-    n.wall_spacing = std::ldexp(wall_spacing, -int(r));
+    n.wall_spacing = std::ldexp(wall_spacing, -int(refine));
     n.wake_spacing_ratio = g.real("wake_spacing_ratio");
     n.wake_aspect_ratio = g.real("wake_aspect_ratio");
-    n.orthogonal_wall = g.has("orthogonal_wall_chords") ? g.real("orthogonal_wall_chords") : 0.1;
+    // The defaults: lines that start along the wall normals and end where they point, unless the
+    // section has too few points to follow its normals round the leading edge (there a line's fan
+    // in one cell made the wall cell's Cp overshoot the stagnation value: 1.36 against 1.15 at
+    // M 0.755 with 24 intervals a side, 38 deg a cell; below 20 deg it stays under).
+    double orthogonal = 0.1, follow = 1.0;
+    try {
+      const double turn = largestNormalTurn(nacaCGridSection(n)) * 180.0 / M_PI;
+      if (turn > kLargestFollowedTurnDeg &&
+          !(g.has("orthogonal_wall_chords") && g.has("far_field_follows_normals"))) {
+        orthogonal = follow = 0.0;
+        r.log->info(
+            "grid: the section's wall normal turns {:.0f} deg between neighbouring points at its "
+            "leading edge (more than {:.0f}): the lines the workflow does not set start straight "
+            "and end evenly by index (about 100 intervals a side, points_around - 2 points_wake "
+            "+ 2 = 200, follow the normals)",
+            turn, kLargestFollowedTurnDeg);
+      }
+    } catch (const Error& e) {
+      g.fail("generator", e.what());
+    }
+    n.orthogonal_wall =
+        g.has("orthogonal_wall_chords") ? g.real("orthogonal_wall_chords") : orthogonal;
     n.far_field_follow =
-        g.has("far_field_follows_normals") ? g.real("far_field_follows_normals") : 1.0;
+        g.has("far_field_follows_normals") ? g.real("far_field_follows_normals") : follow;
     try {
       out.add(nacaCGrid(n), nacaCGridBoundaries(), "section");
     } catch (const Error& e) {

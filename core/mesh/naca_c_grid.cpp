@@ -52,17 +52,18 @@ Eigen::Vector3d nacaSurface(const std::string& naca, double x, int side,
   return {x - side * yt * std::sin(theta), 0.0, yc + side * yt * std::cos(theta)};
 }
 
-StructuredBlock nacaCGrid(const NacaCGridSettings& settings) {
-  if (!settings.section) parse(settings.naca);
-  // The plane is built in the section's own chord (trailing edge at x = 1) and scaled by its
-  // length te [c] at the end; lengths given in reference chords are divided by it here.
-  const bool sharp = !settings.section && settings.trailing_edge == NacaTrailingEdge::Sharp;
-  const double te = sharp ? kSharpTrailingEdgeX : 1.0;
-  NacaCGridSettings s = settings;
-  s.far_field /= te;
-  s.wall_spacing /= te;
-  if (s.orthogonal_wall > 0.0) s.orthogonal_wall /= te;
-  const std::size_t nj = s.points_around, nk = s.points_normal, nw = s.points_wake;
+namespace {
+
+// The trailing edge's x [c] of the section the settings describe.
+double trailingEdgeX(const NacaCGridSettings& s) {
+  return !s.section && s.trailing_edge == NacaTrailingEdge::Sharp ? kSharpTrailingEdgeX : 1.0;
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector3d> nacaCGridSection(const NacaCGridSettings& s) {
+  if (!s.section) parse(s.naca);
+  const std::size_t nj = s.points_around, nw = s.points_wake;
   if (nj % 2 == 0)
     throw Error(
         fmt::format("points_around = {} must be odd (the leading edge is a grid point)", nj));
@@ -73,25 +74,45 @@ StructuredBlock nacaCGrid(const NacaCGridSettings& settings) {
                     nj, nw));
   const std::size_t n_section = nj - 2 * (nw - 1);  // odd: both trailing edges and the leading edge
   const std::size_t half = (n_section - 1) / 2;     // intervals on each side
-
-  // The section: cosine spacing in x, lower side from the trailing edge to the leading edge,
-  // then the upper side back.
-  std::vector<Eigen::Vector3d> inner(nj);
+  const double te = trailingEdgeX(s);
+  // Cosine spacing in x, lower side from the trailing edge to the leading edge, then the upper
+  // side back.
+  std::vector<Eigen::Vector3d> section(n_section);
   for (std::size_t m = 0; m < n_section; ++m) {
     const bool lower = m < half;
     const double u = lower ? double(half - m) / double(half) : double(m - half) / double(half);
     const double x = 0.5 * (1.0 - std::cos(std::numbers::pi * u));
-    inner[nw - 1 + m] =
+    section[m] =
         m == half ? Eigen::Vector3d::Zero()
         : s.section
             ? s.section->surface(x, lower ? -1 : 1)
             : Eigen::Vector3d(nacaSurface(s.naca, te * x, lower ? -1 : 1, s.trailing_edge) / te);
   }
-  inner[nw - 1] = inner[nw - 1 + n_section - 1] = Eigen::Vector3d(1.0, 0.0, 0.0);
-  const CGridPlane plane =
-      cGridPlane(std::vector<Eigen::Vector3d>(inner.begin() + std::ptrdiff_t(nw - 1),
-                                              inner.begin() + std::ptrdiff_t(nw - 1 + n_section)),
-                 s);
+  section.front() = section.back() = Eigen::Vector3d(1.0, 0.0, 0.0);
+  return section;
+}
+
+double largestNormalTurn(const std::vector<Eigen::Vector3d>& section) {
+  double largest = 0.0, previous = 0.0;
+  for (std::size_t m = 1; m + 1 < section.size(); ++m) {
+    const Eigen::Vector3d t = section[m + 1] - section[m - 1];
+    const double angle = std::atan2(t.x(), -t.z());  // of the normal (-t_z, t_x) in x-z
+    if (m > 1) largest = std::max(largest, std::abs(std::remainder(angle - previous, 2 * M_PI)));
+    previous = angle;
+  }
+  return largest;
+}
+
+StructuredBlock nacaCGrid(const NacaCGridSettings& settings) {
+  // The plane is built in the section's own chord (trailing edge at x = 1) and scaled by its
+  // length te [c] at the end; lengths given in reference chords are divided by it here.
+  const double te = trailingEdgeX(settings);
+  NacaCGridSettings s = settings;
+  s.far_field /= te;
+  s.wall_spacing /= te;
+  if (s.orthogonal_wall > 0.0) s.orthogonal_wall /= te;
+  const std::size_t nj = s.points_around, nk = s.points_normal;
+  const CGridPlane plane = cGridPlane(nacaCGridSection(s), s);
 
   StructuredBlock b;
   b.name = s.section ? s.section->name() : "naca" + s.naca;

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "mesh/boundary_kind.hpp"
 #include "mesh/c_grid_plane.hpp"
@@ -45,6 +46,15 @@ struct NacaCGridSettings : CGridPlaneSettings {
 // lower (-1) side, and the point it lands at (the thickness is laid normal to the camber line).
 Eigen::Vector3d nacaSurface(const std::string& naca, double x, int side,
                             NacaTrailingEdge trailing_edge = NacaTrailingEdge::Closed);
+
+// The section's points the grid is built on, lower trailing edge over the leading edge to the upper
+// trailing edge (cosine spacing in x), in the section's own chord (trailing edge at (1, 0)).
+std::vector<Eigen::Vector3d> nacaCGridSection(const NacaCGridSettings& settings);
+
+// The largest turn of the wall normal between neighbouring points of a section [rad]: at the
+// leading edge of a section of few points, the fan a grid line that follows the normal opens in
+// one cell (38 deg with 24 intervals a side on the NACA 0012, 9.7 with 104).
+double largestNormalTurn(const std::vector<Eigen::Vector3d>& section);
 
 // Throws gustwb::Error for a designation that is not four digits, or counts that do not fit.
 StructuredBlock nacaCGrid(const NacaCGridSettings& settings);

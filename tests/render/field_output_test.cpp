@@ -149,11 +149,12 @@ TEST_F(FieldOutput, VolumeArraysHaveTheirNamesSizesAndRanges) {
     EXPECT_LT(r[0], 0.755);  // slower near the stagnation point ...
     EXPECT_GT(r[1], 0.755);  // ... faster over the crest
     // Cp at most the isentropic stagnation value, (1 + 0.2 M^2)^3.5 - 1 over 0.7 M^2. (The grid's
-    // lines are straight and end evenly by index: on these 49 section points, two of them on the
-    // leading edge's circle, lines leaving along the wall normals or ending where they point fan
-    // out 54 deg in the leading edge's cell, and its wall cell overshoots the bound: Cp 1.22 with
-    // the orthogonal start, 1.36 with both, against 1.152. On the generator's default 257 x 65
-    // grid they stay below it: 1.160 against 1.170 at M 0.8.)
+    // lines are straight and end evenly by index, as the generator makes them by itself for a
+    // section this coarse: on these 49 section points the wall normal turns 38 deg from one to
+    // the next at the leading edge, and lines leaving along the normals or ending where they
+    // point make its wall cell overshoot the bound: Cp 1.22 with the orthogonal start, 1.36 with
+    // both, against 1.152. On the generator's default 257 x 65 grid, 9.7 deg a point, they stay
+    // below it: 1.160 against 1.170 at M 0.8.)
     const double M2 = 0.755 * 0.755;
     const double cp_stag = (std::pow(1.0 + 0.2 * M2, 3.5) - 1.0) / (0.7 * M2);
     grid->GetCellData()->GetArray("Cp")->GetRange(r);

@@ -48,6 +48,19 @@ TEST(NacaSection, TheSharpFormEndsWhereTheOriginalThicknessVanishes) {
   EXPECT_NEAR(g.point(0, 0, 0).x(), kSharpTrailingEdgeX + 50.0, 1e-9);  // the outflow plane
 }
 
+TEST(NacaCGrid, TheLeadingEdgesNormalTurnSaysWhetherLinesCanFollowIt) {
+  // 65 points around with 9 on each wake cut leave 24 intervals a side: the normal turns 38 deg
+  // from the leading edge's to the next point's; 257 with 25 leave 104 and 9.7 deg (the
+  // generator's default lines follow the normals up to 20, grid_sources.cpp).
+  NacaCGridSettings s;
+  s.points_around = 65;
+  s.points_wake = 9;
+  EXPECT_NEAR(largestNormalTurn(nacaCGridSection(s)) * 180.0 / M_PI, 37.9, 0.1);
+  s.points_around = 257;
+  s.points_wake = 25;
+  EXPECT_NEAR(largestNormalTurn(nacaCGridSection(s)) * 180.0 / M_PI, 9.7, 0.1);
+}
+
 TEST(NacaCGrid, TopologyFarFieldAndWallSpacing) {
   const NacaCGridSettings s;  // 257 x 65, 41 wake points, 50 chords, 2e-3 at the wall
   const StructuredBlock g = nacaCGrid(s);
