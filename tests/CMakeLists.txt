@@ -87,8 +87,10 @@ add_executable(verification_tests
   verification/viscous_unsteady_test.cpp
   verification/wake_eddy_viscosity_test.cpp
   verification/full_viscous_terms_test.cpp
-  verification/wing_3d_test.cpp)
-target_link_libraries(verification_tests PRIVATE gustwb_test_support GTest::gtest_main)
+  verification/wing_3d_test.cpp
+  verification/plate_modes_test.cpp)
+target_link_libraries(verification_tests PRIVATE gustwb_test_support gustwb_plate_fe
+                      GTest::gtest_main)
 add_dependencies(verification_tests ${plugin_targets})
 gtest_discover_tests(verification_tests DISCOVERY_MODE PRE_TEST)
 

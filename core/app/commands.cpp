@@ -80,8 +80,8 @@ std::string describeDefault(const ParamSpec& spec) {
 void printSchema(const ParamSchema& schema, int indent) {
   const std::string pad(std::size_t(indent), ' ');
   for (const auto& spec : schema.specs()) {
-    const std::string unit = spec.unit().empty() ? "" : " [" + spec.unit() + "]";
-    std::cout << fmt::format("{}{:<22} {}{}; {}\n{}  {}\n", pad, spec.name(), spec.expected(), unit,
+    // expected() carries the unit: "a real number > 0 [kg]".
+    std::cout << fmt::format("{}{:<22} {}; {}\n{}  {}\n", pad, spec.name(), spec.expected(),
                              describeDefault(spec), pad, spec.doc());
     if (spec.type() == ParamType::Section && spec.nestedSchema())
       printSchema(*spec.nestedSchema(), indent + 4);

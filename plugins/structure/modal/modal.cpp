@@ -15,6 +15,7 @@
 #include "gustwb/plugin_abi.hpp"
 #include "gustwb/structural_model.hpp"
 #include "mode_file.hpp"
+#include "rigid_freedoms.hpp"
 #include "surface_spline.hpp"
 
 namespace {
@@ -26,19 +27,7 @@ class Modal final : public gustwb::StructuralModel {
  public:
   static gustwb::ParamSchema schema() {
     gustwb::ParamSchema s;
-    s.choice("rigid")
-        .oneOf({"none", "plunge", "plunge_pitch"})
-        .required()
-        .doc("Rigid-body freedoms ahead of the elastic modes");
-    s.real("mass_kg").unit("kg").optional().above(0.0).doc(
-        "Aircraft mass (required with rigid: plunge or plunge_pitch)");
-    s.real("iyy_kg_m2")
-        .unit("kg m^2")
-        .optional()
-        .above(0.0)
-        .doc("Pitching moment of inertia about the centre of gravity (required with plunge_pitch)");
-    s.realList("cg_m").unit("m").size(3).optional().doc(
-        "Centre of gravity, body frame (required with plunge_pitch)");
+    gustwb::structure::RigidFreedoms::declare(s);
     s.path("mode_file").required().doc("Elastic modes: frequencies, damping, masses and shapes");
     s.integer("elastic_modes")
         .unit("-")
@@ -49,20 +38,7 @@ class Modal final : public gustwb::StructuralModel {
   }
 
   Modal(const gustwb::ParamSet& p, const gustwb::PluginContext&)
-      : file_(read(p)), spline_(file_.points) {
-    const std::string& rigid = p.string("rigid");
-    if (rigid != "none") {
-      if (!p.has("mass_kg")) p.fail("mass_kg", "missing required key with rigid: " + rigid);
-      rigid_.push_back({"plunge", gustwb::ModeKind::Plunge, p.real("mass_kg"), "kg", "m", 0, 0});
-    }
-    if (rigid == "plunge_pitch") {
-      if (!p.has("iyy_kg_m2")) p.fail("iyy_kg_m2", "missing required key with rigid: " + rigid);
-      if (!p.has("cg_m")) p.fail("cg_m", "missing required key with rigid: " + rigid);
-      rigid_.push_back(
-          {"pitch", gustwb::ModeKind::Pitch, p.real("iyy_kg_m2"), "kg m^2", "rad", 0, 0});
-      const auto& cg = p.realList("cg_m");
-      cg_ = Eigen::Vector3d(cg[0], cg[1], cg[2]);
-    }
+      : rigid_(p), file_(read(p)), spline_(file_.points) {
     std::size_t used = file_.modes.size();
     if (p.has("elastic_modes")) {
       const auto n = static_cast<std::size_t>(p.integer("elastic_modes"));
@@ -85,7 +61,7 @@ class Modal final : public gustwb::StructuralModel {
   }
 
   std::vector<gustwb::Mode> modes() const override {
-    std::vector<gustwb::Mode> out = rigid_;
+    std::vector<gustwb::Mode> out = rigid_.modes();
     for (const auto& m : file_.modes)
       out.push_back({m.name, gustwb::ModeKind::Elastic, m.generalized_mass, "kg m^2", "-",
                      2.0 * std::numbers::pi * m.frequency_hz, m.damping_ratio});
@@ -95,15 +71,8 @@ class Modal final : public gustwb::StructuralModel {
   void shapes(std::span<const Eigen::Vector3d> points,
               std::span<gustwb::ModeSample> out) const override {
     const std::size_t n = points.size();
-    std::size_t i = 0;
-    if (!rigid_.empty()) {
-      for (std::size_t k = 0; k < n; ++k) out[i * n + k] = gustwb::rigidPlungeShape();
-      ++i;
-    }
-    if (rigid_.size() > 1) {
-      for (std::size_t k = 0; k < n; ++k) out[i * n + k] = gustwb::rigidPitchShape(points[k], cg_);
-      ++i;
-    }
+    rigid_.shapes(points, out);
+    std::size_t i = rigid_.count();
     for (const auto& fits : coefficients_) {
       for (std::size_t k = 0; k < n; ++k) {
         const Eigen::Vector3d& p = points[k];
@@ -127,10 +96,9 @@ class Modal final : public gustwb::StructuralModel {
     return gustwb::modal::readModeFile(file);
   }
 
+  gustwb::structure::RigidFreedoms rigid_;
   ModeFile file_;
   SurfaceSpline spline_;
-  std::vector<gustwb::Mode> rigid_;
-  Eigen::Vector3d cg_ = Eigen::Vector3d::Zero();
   std::vector<std::array<Eigen::VectorXd, 3>> coefficients_;  // per elastic mode, per component
 };
 

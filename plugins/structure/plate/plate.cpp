@@ -1,0 +1,269 @@
+// The plate structural model: the wing as an elastic plate over its planform (the paper's
+// assumption 4 and Fig. 2), clamped along its root (the body carries the rigid modes), its
+// natural modes by DKT finite elements (plate_modes.hpp), behind the rigid plunge and pitch of
+// the aircraft. The plate lies in the body frame's x-y plane (metres); a shape is w [m per unit
+// q] with the rotations (dw/dy, -dw/dx, 0) [rad per unit q]; q is dimensionless and the shapes
+// are mass-normalised (M_i = 1 kg m^2).
+//
+// Sections: `law: solid` (a plate of depth h: D = E h^3 / (12 (1 - nu^2)), m = f rho h,
+// rotary inertia f rho h^3 / 12) or `law: two_skin` (two skins of thickness t_s at +-h/2:
+// D = E t_s h^2 / (2 (1 - nu^2)), m = 2 f rho t_s, rotary inertia f rho t_s h^2 / 2), f the
+// mass factor for what the skins do not carry (ribs, spars, systems); the depth uniform or
+// parabolic, h = 4 (t/c) c xi (1 - xi), xi the chordwise fraction.
+//
+// Points off the plate: those inboard of the root (the body) do not move; others take the
+// shape of the plate's nearest point carried on linearly (w + beta . dr); a point at y < 0
+// takes its mirror image's (the plate's modes are symmetric: the paper's symmetric motion).
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+
+#include "gustwb/error.hpp"
+#include "gustwb/plugin_abi.hpp"
+#include "gustwb/structural_model.hpp"
+#include "planform.hpp"
+#include "plate_modes.hpp"
+#include "rigid_freedoms.hpp"
+
+namespace {
+
+namespace plate = gustwb::plate;
+
+class Plate final : public gustwb::StructuralModel {
+ public:
+  static gustwb::ParamSchema schema() {
+    gustwb::ParamSchema s;
+    gustwb::structure::RigidFreedoms::declare(s);
+    s.choice("planform")
+        .oneOf({"wing", "rectangle"})
+        .required()
+        .doc(
+            "The plate's planform: the geometry section's wing outboard of root_y_m, or "
+            "rectangle_m");
+    s.real("root_y_m")
+        .unit("m")
+        .optional()
+        .atLeast(0.0)
+        .doc("planform wing: the clamped root's span station (default: the wing's first station)");
+    s.realList("rectangle_m")
+        .unit("m")
+        .size(4)
+        .optional()
+        .doc("planform rectangle: [x of the leading edge, y of the clamped root, chord, span]");
+    s.choice("law")
+        .oneOf({"solid", "two_skin"})
+        .required()
+        .doc("Section law: a solid plate of the depth, or two skins at +-depth/2");
+    s.real("youngs_modulus_pa").unit("Pa").required().above(0.0).doc("Young's modulus E");
+    s.real("poisson_ratio").unit("-").required().atLeast(0.0).below(0.5).doc("Poisson's ratio nu");
+    s.real("density_kg_m3").unit("kg/m^3").required().above(0.0).doc("Material density rho");
+    s.real("mass_factor")
+        .unit("-")
+        .byDefault(1.0)
+        .above(0.0)
+        .doc("Factor on the material's mass for what it does not model (ribs, spars, systems)");
+    s.choice("depth")
+        .oneOf({"uniform", "parabolic"})
+        .required()
+        .doc(
+            "Depth h: uniform (depth_m), or parabolic 4 (t/c) c xi (1 - xi) from the wing's "
+            "thickness ratio (or thickness_ratio with rectangle_m)");
+    s.real("depth_m").unit("m").optional().above(0.0).doc("depth uniform: h");
+    s.real("thickness_ratio")
+        .unit("-")
+        .optional()
+        .above(0.0)
+        .below(1.0)
+        .doc("depth parabolic with planform rectangle: t/c");
+    s.real("skin_thickness_m").unit("m").optional().above(0.0).doc("law two_skin: t_s");
+    s.realList("point_masses")
+        .unit("m, m, kg")
+        .optional()
+        .doc("Point masses as triples x, y, mass (each lumped at the nearest node)");
+    s.integer("modes").unit("-").required().atLeast(1).atMost(100).doc(
+        "Elastic modes kept, lowest first");
+    s.real("damping_ratio")
+        .unit("-")
+        .required()
+        .atLeast(0.0)
+        .below(1.0)
+        .doc("Structural damping ratio zeta of every elastic mode");
+    s.integer("chordwise_elements")
+        .unit("-")
+        .byDefault(12)
+        .atLeast(2)
+        .atMost(400)
+        .doc("Plate cells along the chord (two triangles each)");
+    s.integer("spanwise_elements")
+        .unit("-")
+        .byDefault(24)
+        .atLeast(2)
+        .atMost(1000)
+        .doc("Plate cells along the span, shared among the planform's panels by their span");
+    return s;
+  }
+
+  Plate(const gustwb::ParamSet& p, const gustwb::PluginContext& context)
+      : rigid_(p),
+        planform_(planform(p, context)),
+        mesh_(plate::meshPlanform(planform_, int(p.integer("chordwise_elements")),
+                                  int(p.integer("spanwise_elements")))),
+        zeta_(p.real("damping_ratio")) {
+    const plate::SectionLaw law = sectionLaw(p);
+    std::vector<plate::PointMass> masses;
+    if (p.has("point_masses")) {
+      const auto& v = p.realList("point_masses");
+      if (v.size() % 3 != 0)
+        p.fail("point_masses",
+               "expected triples x, y, mass; found " + std::to_string(v.size()) + " numbers");
+      for (std::size_t k = 0; k < v.size(); k += 3) {
+        if (!(v[k + 2] > 0.0))
+          p.fail("point_masses", "mass " + std::to_string(k / 3 + 1) + " must be > 0 kg");
+        masses.push_back({Eigen::Vector2d(v[k], v[k + 1]), v[k + 2]});
+      }
+    }
+    modes_ =
+        plate::plateModes(mesh_, p.real("poisson_ratio"), law, masses, int(p.integer("modes")));
+    std::ostringstream hz;
+    for (const double omega : modes_.omega) hz << ' ' << omega / (2.0 * std::numbers::pi);
+    context.log->info(
+        "plate: {} triangles, {} nodes, y {} to {} m, mass {:.6g} kg; frequencies [Hz]:{}",
+        mesh_.triangles.size(), mesh_.nodes.size(), planform_.rootY(), planform_.tipY(),
+        modes_.mass, hz.str());
+    if (!context.output_dir.empty()) writeModeTable(context.output_dir / "modes.csv");
+  }
+
+  std::vector<gustwb::Mode> modes() const override {
+    std::vector<gustwb::Mode> out = rigid_.modes();
+    for (std::size_t m = 0; m < modes_.omega.size(); ++m)
+      out.push_back({"plate_" + std::to_string(m + 1), gustwb::ModeKind::Elastic, 1.0, "kg m^2",
+                     "-", modes_.omega[m], zeta_});
+    return out;
+  }
+
+  void shapes(std::span<const Eigen::Vector3d> points,
+              std::span<gustwb::ModeSample> out) const override {
+    const std::size_t n = points.size();
+    rigid_.shapes(points, out);
+    const std::size_t first = rigid_.count();
+    const auto n_modes = std::size_t(modes_.shapes.cols());
+    for (std::size_t k = 0; k < n; ++k) {
+      const double side = points[k].y() < 0.0 ? -1.0 : 1.0;
+      const Eigen::Vector2d q(points[k].x(), std::abs(points[k].y()));
+      if (q.y() < planform_.rootY()) {
+        for (std::size_t m = 0; m < n_modes; ++m) out[(first + m) * n + k] = {};
+        continue;
+      }
+      const plate::PlatePoint at = plate::locate(mesh_, planform_, q);
+      const plate::Triangle t = mesh_.triangle(at.triangle);
+      const plate::RotationMatrix R = plate::rotationMatrix(t, at.L);
+      const auto& corners = mesh_.triangles[at.triangle];
+      const Eigen::Vector2d offset = q - at.on_plate;
+      for (std::size_t m = 0; m < n_modes; ++m) {
+        Eigen::Matrix<double, 9, 1> qe;
+        for (int c = 0; c < 3; ++c)
+          qe.segment<3>(3 * c) = modes_.shapes.col(Eigen::Index(m)).segment<3>(3 * corners[c]);
+        const Eigen::Vector2d beta = R * qe;
+        const double w = at.L[0] * qe[0] + at.L[1] * qe[3] + at.L[2] * qe[6] + beta.dot(offset);
+        out[(first + m) * n + k] = {Eigen::Vector3d(0.0, 0.0, w),
+                                    Eigen::Vector3d(side * beta.y(), -beta.x(), 0.0)};
+      }
+    }
+  }
+
+ private:
+  static plate::Planform planform(const gustwb::ParamSet& p, const gustwb::PluginContext& context) {
+    if (p.string("planform") == "rectangle") {
+      if (!p.has("rectangle_m"))
+        p.fail("rectangle_m", "missing required key with planform: rectangle");
+      const auto& r = p.realList("rectangle_m");
+      if (!(r[2] > 0.0 && r[3] > 0.0)) p.fail("rectangle_m", "chord and span must be > 0 m");
+      const double tc = p.has("thickness_ratio") ? p.real("thickness_ratio") : 0.0;
+      return plate::Planform({{r[1], r[0], r[2], tc}, {r[1] + r[3], r[0], r[2], tc}});
+    }
+    if (!context.geometry || context.geometry->stations().size() < 2)
+      p.fail("planform", "planform: wing needs the workflow's geometry section with a wing");
+    std::vector<plate::PlanformStation> stations;
+    for (const auto& s : context.geometry->stations())
+      stations.push_back({s.leading_edge.y(), s.leading_edge.x(), s.chord, s.thickness});
+    const plate::Planform wing(std::move(stations));
+    const double root = p.has("root_y_m") ? p.real("root_y_m") : wing.rootY();
+    if (!(root >= wing.rootY() && root < wing.tipY())) {
+      std::ostringstream m;
+      m << "expected a span station on the wing (" << wing.rootY() << " <= y < " << wing.tipY()
+        << " m); found " << root;
+      p.fail("root_y_m", m.str());
+    }
+    return wing.outboardOf(root);
+  }
+
+  plate::SectionLaw sectionLaw(const gustwb::ParamSet& p) const {
+    const double E = p.real("youngs_modulus_pa"), nu = p.real("poisson_ratio");
+    const double rho = p.real("density_kg_m3") * p.real("mass_factor");
+    const bool parabolic = p.string("depth") == "parabolic";
+    double h0 = 0.0;
+    if (!parabolic) {
+      if (!p.has("depth_m")) p.fail("depth_m", "missing required key with depth: uniform");
+      h0 = p.real("depth_m");
+    } else {
+      if (p.string("planform") == "rectangle" && !p.has("thickness_ratio"))
+        p.fail("thickness_ratio", "missing required key with depth: parabolic and a rectangle");
+      for (const auto& s : planform_.stations())
+        if (!(s.thickness > 0.0))
+          p.fail("depth", "depth: parabolic needs the wing's thickness ratio; the station at y = " +
+                              std::to_string(s.y) + " m has none (a section file's own)");
+    }
+    const plate::Planform& wing = planform_;
+    const auto depth = [=, &wing](const Eigen::Vector2d& x) {
+      if (!parabolic) return h0;
+      const plate::PlanformStation s = wing.at(x.y());
+      const double xi = std::clamp((x.x() - s.x_le) / s.chord, 0.0, 1.0);
+      return 4.0 * s.thickness * s.chord * xi * (1.0 - xi);
+    };
+    const double bending = E / (1.0 - nu * nu);
+    if (p.string("law") == "solid")
+      return [=](const Eigen::Vector2d& x) {
+        const double h = depth(x);
+        return plate::PlateSection{bending * h * h * h / 12.0, rho * h, rho * h * h * h / 12.0};
+      };
+    if (!p.has("skin_thickness_m"))
+      p.fail("skin_thickness_m", "missing required key with law: two_skin");
+    const double ts = p.real("skin_thickness_m");
+    return [=](const Eigen::Vector2d& x) {
+      const double h = depth(x);
+      return plate::PlateSection{bending * ts * h * h / 2.0, 2.0 * rho * ts,
+                                 rho * ts * h * h / 2.0};
+    };
+  }
+
+  void writeModeTable(const std::filesystem::path& file) const {
+    std::ofstream out(file);
+    out << "mode,name,kind,frequency_hz,omega_rad_s,generalized_mass,mass_unit,damping_ratio\n";
+    const auto all = modes();
+    for (std::size_t i = 0; i < all.size(); ++i) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%zu,%s,%s,%.9g,%.9g,%.9g,%s,%.6g\n", i + 1,
+                    all[i].name.c_str(), std::string(gustwb::toString(all[i].kind)).c_str(),
+                    all[i].omega / (2.0 * std::numbers::pi), all[i].omega, all[i].generalized_mass,
+                    all[i].mass_unit.c_str(), all[i].zeta);
+      out << line;
+    }
+    if (!out) throw gustwb::Error("could not write " + file.string());
+  }
+
+  gustwb::structure::RigidFreedoms rigid_;
+  plate::Planform planform_;
+  plate::PlateMesh mesh_;
+  double zeta_;
+  plate::PlateModes modes_;
+};
+
+void registerAll(gustwb::PluginRegistrar& r) {
+  r.add<Plate>("plate",
+               "Rigid modes plus the natural modes of the wing as a clamped elastic plate");
+}
+
+}  // namespace
+
+GUSTWB_PLUGIN("gustwb-structure-plate", "0.1.0", registerAll)

@@ -1,0 +1,120 @@
+#include "plate_modes.hpp"
+
+#include <Spectra/MatOp/SparseSymMatProd.h>
+#include <Spectra/MatOp/SymShiftInvert.h>
+#include <Spectra/SymGEigsShiftSolver.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include <Eigen/SparseCore>
+
+#include "gustwb/error.hpp"
+
+namespace gustwb::plate {
+
+PlateModes plateModes(const PlateMesh& mesh, double nu, const SectionLaw& section,
+                      std::span<const PointMass> point_masses, int n_modes) {
+  const int n_nodes = int(mesh.nodes.size());
+  const int clamped = mesh.chordwise + 1;  // the root row: nodes 0 .. chordwise
+  // Freedom numbers: the root row's are fixed (-1), the rest 3 a node.
+  std::vector<int> dof(std::size_t(3 * n_nodes), -1);
+  int n_free = 0;
+  for (int a = clamped; a < n_nodes; ++a)
+    for (int c = 0; c < 3; ++c) dof[std::size_t(3 * a + c)] = n_free++;
+  if (n_modes < 1 || n_modes + 1 >= n_free)
+    throw Error("the plate mesh has " + std::to_string(n_free) + " freedoms; " +
+                std::to_string(n_modes) + " modes need more (refine it)");
+
+  std::vector<Eigen::Triplet<double>> k_entries;
+  Eigen::VectorXd m_nodes = Eigen::VectorXd::Zero(3 * n_nodes);
+  PlateModes out;
+  for (std::size_t e = 0; e < mesh.triangles.size(); ++e) {
+    const Triangle t = mesh.triangle(e);
+    const ElementMatrix K = stiffness(
+        t, [&](const Eigen::Vector2d& p) { return bendingRigidity(section(p).rigidity, nu); });
+    // Lumped mass: integral of m and j by the edge-midpoint rule, a third to each corner.
+    const double A = area(t);
+    double mass = 0.0, rotary = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const PlateSection s = section(0.5 * (t.xy[k] + t.xy[(k + 1) % 3]));
+      mass += A / 3.0 * s.mass;
+      rotary += A / 3.0 * s.rotary_inertia;
+    }
+    out.mass += mass;
+    const auto& nodes = mesh.triangles[e];
+    for (int a = 0; a < 3; ++a) {
+      m_nodes[3 * nodes[a]] += mass / 3.0;
+      m_nodes[3 * nodes[a] + 1] += rotary / 3.0;
+      m_nodes[3 * nodes[a] + 2] += rotary / 3.0;
+      for (int b = 0; b < 3; ++b)
+        for (int r = 0; r < 3; ++r)
+          for (int c = 0; c < 3; ++c) {
+            const int i = dof[std::size_t(3 * nodes[a] + r)],
+                      j = dof[std::size_t(3 * nodes[b] + c)];
+            if (i >= 0 && j >= 0) k_entries.emplace_back(i, j, K(3 * a + r, 3 * b + c));
+          }
+    }
+  }
+  for (const PointMass& pm : point_masses) {
+    int nearest = 0;
+    for (int a = 1; a < n_nodes; ++a)
+      if ((mesh.nodes[std::size_t(a)] - pm.xy).squaredNorm() <
+          (mesh.nodes[std::size_t(nearest)] - pm.xy).squaredNorm())
+        nearest = a;
+    m_nodes[3 * nearest] += pm.mass;
+    out.mass += pm.mass;
+  }
+
+  Eigen::SparseMatrix<double> K(n_free, n_free), M(n_free, n_free);
+  K.setFromTriplets(k_entries.begin(), k_entries.end());
+  std::vector<Eigen::Triplet<double>> m_entries;
+  for (int a = 0; a < 3 * n_nodes; ++a)
+    if (dof[std::size_t(a)] >= 0)
+      m_entries.emplace_back(dof[std::size_t(a)], dof[std::size_t(a)], m_nodes[a]);
+  M.setFromTriplets(m_entries.begin(), m_entries.end());
+
+  using OpType = Spectra::SymShiftInvert<double, Eigen::Sparse, Eigen::Sparse>;
+  using BOpType = Spectra::SparseSymMatProd<double>;
+  OpType op(K, M);
+  BOpType Bop(M);
+  const int ncv = std::min(n_free, std::max(2 * n_modes + 1, 20));
+  Spectra::SymGEigsShiftSolver<OpType, BOpType, Spectra::GEigsMode::ShiftInvert> solver(
+      op, Bop, n_modes, ncv, 0.0);
+  solver.init();
+  solver.compute(Spectra::SortRule::LargestMagn, 1000, 1e-12, Spectra::SortRule::SmallestAlge);
+  if (solver.info() != Spectra::CompInfo::Successful)
+    throw Error("the plate's eigensolver did not converge on " + std::to_string(n_modes) +
+                " modes of " + std::to_string(n_free) + " freedoms");
+  const Eigen::VectorXd lambda = solver.eigenvalues();
+  const Eigen::MatrixXd phi = solver.eigenvectors();
+
+  std::vector<int> order(std::size_t(lambda.size()));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return lambda[a] < lambda[b]; });
+  out.shapes = Eigen::MatrixXd::Zero(3 * n_nodes, n_modes);
+  for (int m = 0; m < n_modes; ++m) {
+    const int src = order[std::size_t(m)];
+    out.omega.push_back(std::sqrt(std::max(lambda[src], 0.0)));
+    Eigen::VectorXd v = phi.col(src);
+    v /= std::sqrt(v.dot(M * v));  // phi^T M phi = 1 kg m^2
+    // A sign for every run alike: the largest deflection is upward.
+    Eigen::Index top = 0;
+    double largest = 0.0;
+    for (int a = clamped; a < n_nodes; ++a) {
+      const double w = v[dof[std::size_t(3 * a)]];
+      if (std::abs(w) > largest + 1e-12 * std::abs(w)) {
+        largest = std::abs(w);
+        top = dof[std::size_t(3 * a)];
+      }
+    }
+    if (v[top] < 0.0) v = -v;
+    for (int a = 0; a < 3 * n_nodes; ++a)
+      if (dof[std::size_t(a)] >= 0) out.shapes(a, m) = v[dof[std::size_t(a)]];
+  }
+  return out;
+}
+
+}  // namespace gustwb::plate

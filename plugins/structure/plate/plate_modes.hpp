@@ -1,0 +1,48 @@
+// The natural modes of a thin plate clamped along its root row: DKT stiffness (dkt_element.hpp)
+// and a lumped mass (a third of each triangle's mass and rotary inertia at each corner, point
+// masses at the nearest node), assembled sparse, and the generalized eigenproblem
+// K phi = omega^2 M phi solved for the lowest modes by Spectra's shift-and-invert Lanczos
+// (SymGEigsShiftSolver, shift 0: the clamped plate's K is positive definite).
+//
+// Units: SI. The shapes are mass-normalised, phi^T M phi = 1 kg m^2, so q is dimensionless and
+// a shape is in metres (w) and radians (slopes) per unit q.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "planform.hpp"
+
+namespace gustwb::plate {
+
+// The plate's section at a point: bending rigidity D [N m], mass per area m [kg/m^2] and rotary
+// inertia per area j [kg] (= integral of rho z^2 dz; it keeps M positive definite on the slopes,
+// and is what Mindlin's theory adds to Kirchhoff's: a change of order (h / L)^2).
+struct PlateSection {
+  double rigidity = 0.0;
+  double mass = 0.0;
+  double rotary_inertia = 0.0;
+};
+using SectionLaw = std::function<PlateSection(const Eigen::Vector2d&)>;
+
+struct PointMass {
+  Eigen::Vector2d xy = Eigen::Vector2d::Zero();  // [m]
+  double mass = 0.0;                             // [kg]
+};
+
+struct PlateModes {
+  std::vector<double> omega;  // natural circular frequencies [rad/s], ascending
+  // Column i: mode i's (w, w_x, w_y) at every node (3 n_nodes rows), zero on the clamped row.
+  Eigen::MatrixXd shapes;
+  double mass = 0.0;  // the plate's mass with its point masses [kg]
+};
+
+// Throws gustwb::Error when the plate has fewer freedoms than the modes asked for or the
+// eigensolver does not converge.
+PlateModes plateModes(const PlateMesh& mesh, double nu, const SectionLaw& section,
+                      std::span<const PointMass> point_masses, int n_modes);
+
+}  // namespace gustwb::plate
