@@ -5,11 +5,17 @@
 #include <cmath>
 #include <vector>
 
+#include <numbers>
+
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "dkt_element.hpp"
+#include "gustwb/error.hpp"
+#include "gustwb/structural_model.hpp"
 #include "planform.hpp"
 #include "plate_modes.hpp"
+#include "support/test_support.hpp"
 
 namespace gustwb::plate {
 namespace {
@@ -110,6 +116,112 @@ TEST(PlateModes, NarrowStripApproachesEulerBernoulli) {
   EXPECT_NEAR(modes.omega[0] / omega_1, 1.0, 0.01);
   EXPECT_NEAR(modes.omega[1] / omega_2, 1.0, 0.01);
   EXPECT_NEAR(modes.mass, b, 1e-12);
+}
+
+// The plugin end to end: a solid aluminium square plate and a two-skin one, each clamped at
+// y = 0, give Leissa's first two frequencies through their section laws (D = E h^3 /
+// (12 (1 - nu^2)), m = rho h; D = E t_s h^2 / (2 (1 - nu^2)), m = 2 f rho t_s), within the 1 % of
+// the element test on its 32 x 32 mesh.
+constexpr const char* kSquare = R"(
+rigid: none
+planform: rectangle
+rectangle_m: [1.0, 0.5, 2.0, 2.0]
+youngs_modulus_pa: 71e9
+poisson_ratio: 0.3
+density_kg_m3: 2800
+modes: 2
+damping_ratio: 0.01
+chordwise_elements: 32
+spanwise_elements: 32
+)";
+
+TEST(PlatePlugin, SectionLawsGiveLeissasFrequencies) {
+  const double a = 2.0, E = 71e9, nu = 0.3, rho = 2800;
+  struct Case {
+    const char* keys;
+    double D, m;
+  };
+  const double h = 0.01, ts = 0.002, hs = 0.05, f = 1.63;
+  const Case cases[] = {
+      {"law: solid\ndepth: uniform\ndepth_m: 0.01\n", E * h * h * h / (12 * (1 - nu * nu)),
+       rho * h},
+      {"law: two_skin\ndepth: uniform\ndepth_m: 0.05\nskin_thickness_m: 0.002\nmass_factor: 1.63\n",
+       E * ts * hs * hs / (2 * (1 - nu * nu)), 2 * f * rho * ts}};
+  for (const Case& c : cases) {
+    const auto plate = test::makePlugin<StructuralModel>("plate", std::string(kSquare) + c.keys);
+    const auto modes = plate->modes();
+    ASSERT_EQ(modes.size(), 2u);
+    const double scale = std::sqrt(c.D / c.m) / (a * a);
+    EXPECT_NEAR(modes[0].omega / (3.492 * scale), 1.0, 0.01) << c.keys;
+    EXPECT_NEAR(modes[1].omega / (8.525 * scale), 1.0, 0.01) << c.keys;
+    EXPECT_EQ(modes[0].generalized_mass, 1.0);
+    EXPECT_EQ(modes[0].zeta, 0.01);
+  }
+}
+
+// Shapes where the aerodynamic surface asks for them: zero inboard of the clamped root (the
+// body), the mirror image at y < 0 (w even in y, dw/dy odd), slopes that are the derivatives of
+// the deflection (central differences over 2 mm against the rotation, within 1 % of the tip's
+// slope: the element's w is linear over a triangle, its slopes quadratic), and off the plate
+// the nearest point's shape carried on linearly.
+TEST(PlatePlugin, ShapesAreClampedMirroredAndConsistent) {
+  const auto plate = test::makePlugin<StructuralModel>(
+      "plate", std::string(kSquare) + "law: solid\ndepth: uniform\ndepth_m: 0.01\n");
+  const std::vector<Eigen::Vector3d> p = {
+      {2.0, 0.3, 0.0},    // inboard of the root (y = 0.5)
+      {2.3, 2.1, 0.05},   // on the plate
+      {2.3, -2.1, 0.05},  // its mirror image
+      {2.3, 2.501, 0.0}, {2.3, 2.499, 0.0}, {2.301, 2.5, 0.0},
+      {2.299, 2.5, 0.0}, {2.3, 2.5, 0.0},  // mid-span, for the slopes
+      {3.0, 2.5, 0.0},                     // the trailing edge (x = 3) ...
+      {3.2, 2.5, 0.0}};                    // ... and 0.2 m behind it
+  std::vector<ModeSample> s(2 * p.size());
+  plate->shapes(p, s);
+  for (int m = 0; m < 2; ++m) {
+    const ModeSample* q = &s[std::size_t(m) * p.size()];
+    EXPECT_EQ(q[0].displacement.norm() + q[0].rotation.norm(), 0.0);
+    EXPECT_EQ(q[1].displacement.z(), q[2].displacement.z());
+    EXPECT_EQ(q[1].rotation.x(), -q[2].rotation.x());
+    EXPECT_EQ(q[1].rotation.y(), q[2].rotation.y());
+    const double dw_dy = (q[3].displacement.z() - q[4].displacement.z()) / 0.002;
+    const double dw_dx = (q[5].displacement.z() - q[6].displacement.z()) / 0.002;
+    const double slope = q[7].rotation.norm();
+    ASSERT_GT(slope, 0.0);
+    EXPECT_NEAR(dw_dy, q[7].rotation.x(), 0.01 * slope) << "mode " << m + 1;
+    EXPECT_NEAR(-dw_dx, q[7].rotation.y(), 0.01 * slope) << "mode " << m + 1;
+    // Off the plate: w(3.2) = w(3) - 0.2 * rotation_y (rotation_y = -dw/dx), same rotation.
+    EXPECT_NEAR(q[9].displacement.z(), q[8].displacement.z() - 0.2 * q[8].rotation.y(), 1e-12);
+    EXPECT_EQ(q[9].rotation, q[8].rotation);
+  }
+}
+
+// Inputs the plate cannot use are refused by key.
+TEST(PlatePlugin, InconsistentKeysAreNamed) {
+  const auto message = [](const std::string& keys) {
+    try {
+      test::makePlugin<StructuralModel>("plate", std::string(kSquare) + keys);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_THAT(message("law: solid\ndepth: uniform\n"),
+              ::testing::HasSubstr("depth_m: missing required key with depth: uniform"));
+  EXPECT_THAT(message("law: solid\ndepth: parabolic\n"),
+              ::testing::HasSubstr("thickness_ratio: missing required key"));
+  EXPECT_THAT(message("law: two_skin\ndepth: uniform\ndepth_m: 0.05\n"),
+              ::testing::HasSubstr("skin_thickness_m: missing required key with law: two_skin"));
+  EXPECT_THAT(message("law: solid\ndepth: uniform\ndepth_m: 0.01\npoint_masses: [1, 2]\n"),
+              ::testing::HasSubstr("point_masses: expected triples x, y, mass; found 2 numbers"));
+  std::string wing = std::string(kSquare) + "law: solid\ndepth: uniform\ndepth_m: 0.01\n";
+  wing.replace(wing.find("planform: rectangle"), 19, "planform: wing");
+  std::string text;
+  try {
+    test::makePlugin<StructuralModel>("plate", wing);
+  } catch (const Error& e) {
+    text = e.what();
+  }
+  EXPECT_THAT(text, ::testing::HasSubstr("planform: wing needs the workflow's geometry section"));
 }
 
 }  // namespace
