@@ -10,7 +10,9 @@ add_library(gustwb_render SHARED
   convergence_plots.cpp
   field_snapshot.cpp
   field_series.cpp
+  scene.cpp
   field_images.cpp
+  mode_images.cpp
   run_renderer.cpp)
 add_library(gustwb::render ALIAS gustwb_render)
 target_include_directories(gustwb_render PUBLIC ${PROJECT_SOURCE_DIR})

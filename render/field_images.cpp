@@ -28,111 +28,11 @@
 #include "gustwb/error.hpp"
 #include "render/line_plot.hpp"
 #include "render/png_output.hpp"
+#include "render/scene.hpp"
 
 namespace gustwb::render {
 
 namespace {
-
-// A blue-to-red table over the range.
-vtkSmartPointer<vtkLookupTable> lookupTable(std::array<double, 2> range) {
-  auto lut = vtkSmartPointer<vtkLookupTable>::New();
-  lut->SetHueRange(0.667, 0.0);
-  lut->SetNumberOfTableValues(256);
-  lut->SetRange(range[0], range[1]);
-  lut->Build();
-  return lut;
-}
-
-// A colour range that shows something: a field constant to round-off (a rigid translation's
-// displacement, the cruise's zero) gets one colour, the middle of a range 1e-3 of its value
-// wide, not colours of its round-off.
-std::array<double, 2> nonEmpty(std::array<double, 2> r) {
-  const double size = std::max(std::abs(r[0]), std::abs(r[1]));
-  if (r[1] - r[0] > 1e-9 * size && r[1] > r[0]) return r;
-  const double middle = 0.5 * (r[0] + r[1]);
-  const double pad = std::max(1e-12, 1e-3 * size);
-  return {middle - pad, middle + pad};
-}
-
-struct Scene {
-  vtkNew<vtkRenderWindow> window;
-  vtkNew<vtkRenderer> renderer;
-  Scene(const ImageSettings& s) {
-    window->SetOffScreenRendering(1);
-    window->SetMultiSamples(0);
-    window->SetSize(s.width, s.height);
-    window->AddRenderer(renderer);
-    renderer->SetBackground(1.0, 1.0, 1.0);
-  }
-  void addCaption(const std::string& text) {
-    vtkNew<vtkTextActor> actor;
-    actor->SetInput(text.c_str());
-    actor->GetTextProperty()->SetFontSize(20);
-    actor->GetTextProperty()->SetColor(0.0, 0.0, 0.0);
-    actor->SetDisplayPosition(12, window->GetSize()[1] - 34);
-    renderer->AddActor2D(actor);
-  }
-  void addColourBar(vtkLookupTable* lut, const std::string& title) {
-    vtkNew<vtkScalarBarActor> bar;
-    bar->SetLookupTable(lut);
-    bar->SetTitle(title.c_str());
-    bar->SetNumberOfLabels(5);
-    bar->GetTitleTextProperty()->SetColor(0.0, 0.0, 0.0);
-    bar->GetLabelTextProperty()->SetColor(0.0, 0.0, 0.0);
-    bar->GetTitleTextProperty()->SetFontSize(18);
-    bar->GetLabelTextProperty()->SetFontSize(16);
-    bar->UnconstrainedFontSizeOn();
-    bar->SetPosition(0.84, 0.12);
-    bar->SetWidth(0.1);
-    bar->SetHeight(0.76);
-    renderer->AddActor2D(bar);
-  }
-};
-
-// The camera: a section from its side (looking along +y, x to the right, z up); a 3D body from
-// a preset direction. Both from the undeformed wall's bounds, so every frame has the same view.
-void placeCamera(vtkRenderer* renderer, const double bounds[6], bool section_2d,
-                 const std::string& preset, double zoom_chords) {
-  const double centre[3] = {0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-                            0.5 * (bounds[4] + bounds[5])};
-  const double size =
-      std::max({bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4], 1e-6});
-  vtkCamera* camera = renderer->GetActiveCamera();
-  double direction[3] = {0.0, 1.0, 0.0}, up[3] = {0.0, 0.0, 1.0};  // looking along +y
-  if (!section_2d) {
-    if (preset == "top") {
-      direction[1] = 0.0;
-      direction[2] = -1.0;
-      up[0] = -1.0;  // the nose (least x) at the top
-      up[2] = 0.0;
-    } else if (preset == "front") {
-      direction[0] = 1.0;
-      direction[1] = 0.0;
-    } else if (preset == "isometric") {
-      direction[0] = 1.0 / std::sqrt(3.0);  // from ahead, left and above
-      direction[1] = 1.0 / std::sqrt(3.0);
-      direction[2] = -1.0 / std::sqrt(3.0);
-    }
-  }
-  // The picture a tenth of its width left of the middle, clear of the colour bar: the focal
-  // point moves along the screen's right, direction x up.
-  const double scale = zoom_chords * (section_2d ? bounds[1] - bounds[0] : size);
-  const int* pixels = renderer->GetRenderWindow()->GetSize();
-  const double width = 2.0 * scale * double(pixels[0]) / double(pixels[1]);
-  const double right[3] = {direction[1] * up[2] - direction[2] * up[1],
-                           direction[2] * up[0] - direction[0] * up[2],
-                           direction[0] * up[1] - direction[1] * up[0]};
-  const double norm = std::sqrt(right[0] * right[0] + right[1] * right[1] + right[2] * right[2]);
-  double focal[3];
-  for (int k = 0; k < 3; ++k) focal[k] = centre[k] + 0.06 * width * right[k] / norm;
-  camera->SetFocalPoint(focal);
-  camera->SetPosition(focal[0] - 10.0 * size * direction[0], focal[1] - 10.0 * size * direction[1],
-                      focal[2] - 10.0 * size * direction[2]);
-  camera->SetViewUp(up);
-  camera->ParallelProjectionOn();
-  camera->SetParallelScale(scale);
-  renderer->ResetCameraClippingRange();
-}
 
 // The undeformed wall: points less displacement.
 vtkSmartPointer<vtkPolyData> undeformed(vtkPolyData* wall, double scale_of_displacement) {

@@ -14,6 +14,7 @@
 #include "render/field_images.hpp"
 #include "render/field_series.hpp"
 #include "render/history_plots.hpp"
+#include "render/mode_images.hpp"
 #include "render/section_plots.hpp"
 
 namespace gustwb::render {
@@ -126,6 +127,21 @@ void RunRenderer::drawImages(const FieldSnapshot& snapshot) {
     }
     writeDeformationImage(snapshot, settings_, folder / ("deformation_" + tag + ".png"));
     ++images_written_;
+  } catch (const Error& e) {
+    imagesFailed(e.what());
+  } catch (const std::exception& e) {
+    imagesFailed(e.what());
+  }
+  image_seconds_ += since(t0);
+}
+
+void RunRenderer::drawModes(const Workflow& wf, const StructuralModel& structure) {
+  if (!wf.geometry.present || !displayReady()) return;
+  const auto t0 = Clock::now();
+  try {
+    images_written_ += long(writeModeImages(wf.geometry.geometry, structure, wf.reference,
+                                            case_name_, settings_, run_dir_ / "images")
+                                .size());
   } catch (const Error& e) {
     imagesFailed(e.what());
   } catch (const std::exception& e) {

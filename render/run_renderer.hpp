@@ -2,7 +2,8 @@
 // time-history plots, in the run directory:
 //
 //   fields/   volume_<step>.vtm (+ volume_<step>/), wall_<step>.vtp, volume.pvd, wall.pvd
-//   images/   pressure_<step>.png, cp_<step>.png (2D), deformation_<step>.png
+//   images/   pressure_<step>.png, cp_<step>.png (2D), deformation_<step>.png,
+//             mode_<i>_<name>.png (each elastic mode on the geometry's wing)
 //   plots/    <quantity>.png: CL, CD, Cm, dn, z, theta, w_g, every q_i and F_i
 //
 // Only a flow solver has fields; every run has plots. When no image can be drawn (no display
@@ -38,6 +39,8 @@ class RunRenderer {
   void onFields(const OutputFrame& frame);
   // The images of a field output read back from its files (gustwb render).
   void drawImages(const FieldSnapshot& snapshot);
+  // The structure's elastic modes as images of the wing (mode_images.hpp), once, at the start.
+  void drawModes(const Workflow& workflow, const StructuralModel& structure);
   // The plots of every history of the run; at the end of a run, or again later.
   void drawPlots(const std::string& main_label);
   // One log line: what was written, and what it cost per field output.

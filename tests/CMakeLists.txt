@@ -114,7 +114,8 @@ set(shipped_workflows
   rae2822_case9
   sst_quasi_steady_1mcos
   sst_quasi_steady_1mcos_pitch
-  sst_quasi_steady_harmonic)
+  sst_quasi_steady_harmonic
+  sst_plate_modes)
 foreach(wf IN LISTS shipped_workflows)
   add_test(NAME workflow.check.${wf}
            COMMAND gustwb check ${PROJECT_SOURCE_DIR}/workflows/${wf}.yaml)
@@ -124,6 +125,16 @@ foreach(wf IN LISTS shipped_workflows)
   set_tests_properties(workflow.run.${wf} PROPERTIES
     PASS_REGULAR_EXPRESSION "done: [0-9]+ steps")
 endforeach()
+# The SST stand-in's plate (issue 16): its first mode, first bending, at 16.04-16.05 Hz, the 24 x 48
+# mesh's 16.0477 Hz to a rounding (the 48 x 96 mesh gives 16.0459: docs/sst_plate_modes.md), as
+# the run's modes.csv gives it, and one image a mode.
+add_test(NAME workflow.files.sst_plate_modes
+         COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_plate_modes/modes.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_plate_modes/images/mode_3_plate_1.png
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_plate_modes/images/mode_8_plate_6.png)
+set_tests_properties(workflow.files.sst_plate_modes PROPERTIES
+  DEPENDS workflow.run.sst_plate_modes
+  PASS_REGULAR_EXPRESSION "\n3,plate_1,elastic,16[.]04[0-9]+,0[.]16")
 # A 2D steady run draws its convergence and its Cp with the measured points the workflow names
 # (the RAE 2822's 52 upper taps over plots/cp.png).
 add_test(NAME workflow.files.rae2822_case9.plots

@@ -195,6 +195,7 @@ int run(const RunOptions& options) {
     std::signal(SIGHUP, onStopSignal);
     render::RunRenderer renderer(wf, dir, log,
                                  resume ? std::optional<long long>(resume->step) : std::nullopt);
+    if (!resume && models.structure) renderer.drawModes(wf, *models.structure);
     RunControl control;
     control.on_fields = [&renderer](const OutputFrame& frame) { renderer.onFields(frame); };
     control.resume = resume ? &*resume : nullptr;

@@ -8,6 +8,7 @@
 
 #include "coupling/gust_in_time.hpp"
 #include "coupling/time_loop.hpp"
+#include "io/atomic_file.hpp"
 #include "io/history_table.hpp"
 #include "io/history_writer.hpp"
 #include "io/run_directory.hpp"
@@ -130,6 +131,21 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
     if (m.kind == ModeKind::Pitch && pitch < 0) pitch = std::ptrdiff_t(i);
     log->info("mode q{} = {} ({}): M = {:.6g} {}, omega = {:.6g} rad/s, zeta = {:.4g}", i + 1,
               m.name, toString(m.kind), m.generalized_mass, m.mass_unit, m.omega, m.zeta);
+  }
+  // modes.csv: the structure's modes as the run integrates them (Eq. 5), frequencies in Hz and
+  // as f c / V, whatever plugin gave them.
+  if (suffix.empty() && !run_dir.empty()) {
+    std::string table =
+        "q,name,kind,frequency_hz,reduced_frequency_fc_v,omega_rad_s,generalized_mass,mass_unit,"
+        "q_unit,damping_ratio\n";
+    for (std::size_t i = 0; i < modes.size(); ++i) {
+      const Mode& m = modes[i];
+      const double hz = m.omega / (2.0 * std::numbers::pi);
+      table += fmt::format("{},{},{},{:.9g},{:.9g},{:.9g},{:.9g},{},{},{:.6g}\n", i + 1, m.name,
+                           toString(m.kind), hz, hz * ref.timeScale(), m.omega, m.generalized_mass,
+                           m.mass_unit, m.q_unit, m.zeta);
+    }
+    io::writeFileAtomically(run_dir / "modes.csv", table, "the mode table");
   }
   aero->bind(*structure, modes, *gust);
 

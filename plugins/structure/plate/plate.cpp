@@ -15,7 +15,6 @@
 // shape of the plate's nearest point carried on linearly (w + beta . dr); a point at y < 0
 // takes its mirror image's (the plate's modes are symmetric: the paper's symmetric motion).
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
@@ -131,7 +130,6 @@ class Plate final : public gustwb::StructuralModel {
         "plate: {} triangles, {} nodes, y {} to {} m, mass {:.6g} kg; frequencies [Hz]:{}",
         mesh_.triangles.size(), mesh_.nodes.size(), planform_.rootY(), planform_.tipY(),
         modes_.mass, hz.str());
-    if (!context.output_dir.empty()) writeModeTable(context.output_dir / "modes.csv");
   }
 
   std::vector<gustwb::Mode> modes() const override {
@@ -235,21 +233,6 @@ class Plate final : public gustwb::StructuralModel {
       return plate::PlateSection{bending * ts * h * h / 2.0, 2.0 * rho * ts,
                                  rho * ts * h * h / 2.0};
     };
-  }
-
-  void writeModeTable(const std::filesystem::path& file) const {
-    std::ofstream out(file);
-    out << "mode,name,kind,frequency_hz,omega_rad_s,generalized_mass,mass_unit,damping_ratio\n";
-    const auto all = modes();
-    for (std::size_t i = 0; i < all.size(); ++i) {
-      char line[256];
-      std::snprintf(line, sizeof line, "%zu,%s,%s,%.9g,%.9g,%.9g,%s,%.6g\n", i + 1,
-                    all[i].name.c_str(), std::string(gustwb::toString(all[i].kind)).c_str(),
-                    all[i].omega / (2.0 * std::numbers::pi), all[i].omega, all[i].generalized_mass,
-                    all[i].mass_unit.c_str(), all[i].zeta);
-      out << line;
-    }
-    if (!out) throw gustwb::Error("could not write " + file.string());
   }
 
   gustwb::structure::RigidFreedoms rigid_;
