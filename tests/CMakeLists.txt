@@ -38,6 +38,7 @@ add_executable(unit_tests
   unit/isa_test.cpp
   unit/modal_integrator_test.cpp
   unit/mode_file_test.cpp
+  unit/nastran_modes_test.cpp
   unit/history_writer_test.cpp
   unit/run_directory_test.cpp
   unit/surface_spline_test.cpp
@@ -53,6 +54,7 @@ add_executable(unit_tests
   unit/flow_guard_test.cpp
   unit/lusgs_lines_test.cpp
   ${PROJECT_SOURCE_DIR}/plugins/structure/modal/mode_file.cpp
+  ${PROJECT_SOURCE_DIR}/plugins/structure/modal/nastran_modes.cpp
   ${PROJECT_SOURCE_DIR}/plugins/structure/modal/surface_spline.cpp)
 target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/structure/modal)
 target_link_libraries(unit_tests PRIVATE gustwb_test_support GTest::gtest_main)
@@ -135,6 +137,18 @@ add_test(NAME workflow.files.sst_plate_modes
 set_tests_properties(workflow.files.sst_plate_modes PROPERTIES
   DEPENDS workflow.run.sst_plate_modes
   PASS_REGULAR_EXPRESSION "\n3,plate_1,elastic,16[.]04[0-9]+,0[.]16")
+# Nastran's modes (issue 16): the shipped SOL 103 example in mm and t reads back the frequencies
+# and generalized masses of the gustwb mode file it was written from (5 and 12 Hz, 120 and 45
+# kg m^2), to the 9 digits of modes.csv.
+add_test(NAME workflow.run.nastran_panel_modes
+         COMMAND gustwb run ${PROJECT_SOURCE_DIR}/plugins/structure/modal/nastran_example/panel_modes.yaml
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/runs/nastran_panel_modes --force)
+set_tests_properties(workflow.run.nastran_panel_modes PROPERTIES PASS_REGULAR_EXPRESSION "done: 0 steps")
+add_test(NAME workflow.files.nastran_panel_modes
+         COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/runs/nastran_panel_modes/modes.csv)
+set_tests_properties(workflow.files.nastran_panel_modes PROPERTIES
+  DEPENDS workflow.run.nastran_panel_modes
+  PASS_REGULAR_EXPRESSION "2,nastran_1,elastic,5,[0-9.]+,[0-9.]+,120,kg m\\^2,-,0[.]02\n3,nastran_2,elastic,12,[0-9.]+,[0-9.]+,45,kg m\\^2,-,0[.]02")
 # A 2D steady run draws its convergence and its Cp with the measured points the workflow names
 # (the RAE 2822's 52 upper taps over plots/cp.png).
 add_test(NAME workflow.files.rae2822_case9.plots

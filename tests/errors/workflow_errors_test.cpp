@@ -55,7 +55,8 @@ INSTANTIATE_TEST_SUITE_P(Files, WorkflowErrors,
                                            "unknown_section", "many_errors", "harmonic_k_and_omega",
                                            "missing_section", "bad_case_name", "mode_file_missing",
                                            "geometry_errors", "wing_grid_without_geometry",
-                                           "cgns_missing", "output_too_large"),
+                                           "cgns_missing", "output_too_large",
+                                           "nastran_without_bulk_data", "plate_without_geometry"),
                          [](const auto& info) { return test::gtestName(info.param); });
 
 }  // namespace

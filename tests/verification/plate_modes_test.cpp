@@ -221,7 +221,7 @@ TEST(PlatePlugin, InconsistentKeysAreNamed) {
   } catch (const Error& e) {
     text = e.what();
   }
-  EXPECT_THAT(text, ::testing::HasSubstr("planform: wing needs the workflow's geometry section"));
+  EXPECT_THAT(text, ::testing::HasSubstr("planform: wing needs the workflow's geometry section with a wing"));
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "gustwb/plugin_abi.hpp"
 #include "gustwb/structural_model.hpp"
 #include "mode_file.hpp"
+#include "nastran_modes.hpp"
 #include "rigid_freedoms.hpp"
 #include "surface_spline.hpp"
 
@@ -28,7 +29,39 @@ class Modal final : public gustwb::StructuralModel {
   static gustwb::ParamSchema schema() {
     gustwb::ParamSchema s;
     gustwb::structure::RigidFreedoms::declare(s);
-    s.path("mode_file").required().doc("Elastic modes: frequencies, damping, masses and shapes");
+    s.path("mode_file")
+        .required()
+        .doc(
+            "Elastic modes: a gustwb mode file (frequencies, damping, masses, shapes), or with "
+            "format: nastran the SOL 103 punch file");
+    s.choice("format")
+        .oneOf({"gustwb", "nastran"})
+        .byDefault("gustwb")
+        .doc("mode_file's format: gustwb's own, or a Nastran punch file (nastran_modes.hpp)");
+    s.path("bulk_data_file").optional().doc("format nastran: the bulk data with the GRID cards");
+    s.path("f06_file")
+        .optional()
+        .doc(
+            "format nastran: the f06 whose REAL EIGENVALUES table checks the eigenvalues and gives "
+            "the generalized masses (without it the shapes are taken as mass-normalised)");
+    s.real("length_unit_m")
+        .unit("m")
+        .byDefault(1.0)
+        .above(0.0)
+        .doc("format nastran: metres per model length unit (0.001 for mm, 0.0254 for in)");
+    s.real("mass_unit_kg")
+        .unit("kg")
+        .byDefault(1.0)
+        .above(0.0)
+        .doc("format nastran: kilograms per model mass unit (1000 for t, 175.127 for lbf s^2/in)");
+    s.realList("shift_m").unit("m").size(3).optional().doc(
+        "format nastran: body frame = basic frame x length_unit_m + shift_m");
+    s.real("damping_ratio")
+        .unit("-")
+        .optional()
+        .atLeast(0.0)
+        .below(1.0)
+        .doc("format nastran (required): the structural damping ratio of every elastic mode");
     s.integer("elastic_modes")
         .unit("-")
         .optional()
@@ -37,8 +70,8 @@ class Modal final : public gustwb::StructuralModel {
     return s;
   }
 
-  Modal(const gustwb::ParamSet& p, const gustwb::PluginContext&)
-      : rigid_(p), file_(read(p)), spline_(file_.points) {
+  Modal(const gustwb::ParamSet& p, const gustwb::PluginContext& context)
+      : rigid_(p), file_(read(p, context)), spline_(file_.points) {
     std::size_t used = file_.modes.size();
     if (p.has("elastic_modes")) {
       const auto n = static_cast<std::size_t>(p.integer("elastic_modes"));
@@ -88,12 +121,44 @@ class Modal final : public gustwb::StructuralModel {
  private:
   // The workflow names the mode file: a missing one is reported against its key; what is wrong
   // inside it, against its own line.
-  static ModeFile read(const gustwb::ParamSet& p) {
-    const std::filesystem::path file = p.string("mode_file");
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(file, ec))
-      p.fail("mode_file", "no such file: " + file.string());
-    return gustwb::modal::readModeFile(file);
+  static ModeFile read(const gustwb::ParamSet& p, const gustwb::PluginContext& context) {
+    const auto existing = [&](const char* key) {
+      const std::filesystem::path file = p.string(key);
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(file, ec))
+        p.fail(key, "no such file: " + file.string());
+      return file;
+    };
+    const std::filesystem::path file = existing("mode_file");
+    const bool nastran = p.string("format") == "nastran";
+    if (!nastran) {
+      for (const char* key : {"bulk_data_file", "f06_file", "shift_m", "damping_ratio"})
+        if (p.has(key))
+          p.fail(key, "is read with format: nastran only (a gustwb mode file carries its own)");
+      for (const char* key : {"length_unit_m", "mass_unit_kg"})
+        if (!p.isDefault(key))
+          p.fail(key, "is read with format: nastran only (a gustwb mode file is in SI)");
+      return gustwb::modal::readModeFile(file);
+    }
+    if (!p.has("bulk_data_file"))
+      p.fail("bulk_data_file", "missing required key with format: nastran");
+    if (!p.has("damping_ratio"))
+      p.fail("damping_ratio", "missing required key with format: nastran");
+    gustwb::modal::NastranUnits units;
+    units.length_m = p.real("length_unit_m");
+    units.mass_kg = p.real("mass_unit_kg");
+    if (p.has("shift_m")) {
+      const auto& s = p.realList("shift_m");
+      units.shift_m = Eigen::Vector3d(s[0], s[1], s[2]);
+    }
+    std::optional<std::filesystem::path> f06;
+    if (p.has("f06_file")) f06 = existing("f06_file");
+    auto read = gustwb::modal::readNastranModes(file, existing("bulk_data_file"), f06, units,
+                                                p.real("damping_ratio"));
+    for (const auto& note : read.notes) context.log->warn("{}", note);
+    if (read.modes.modes.empty())
+      p.fail("mode_file", "the punch file has no elastic mode (only rigid-body ones)");
+    return std::move(read.modes);
   }
 
   gustwb::structure::RigidFreedoms rigid_;

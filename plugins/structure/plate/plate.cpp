@@ -181,7 +181,7 @@ class Plate final : public gustwb::StructuralModel {
       return plate::Planform({{r[1], r[0], r[2], tc}, {r[1] + r[3], r[0], r[2], tc}});
     }
     if (!context.geometry || context.geometry->stations().size() < 2)
-      p.fail("planform", "planform: wing needs the workflow's geometry section with a wing");
+      p.fail("planform", "wing needs the workflow's geometry section with a wing");
     std::vector<plate::PlanformStation> stations;
     for (const auto& s : context.geometry->stations())
       stations.push_back({s.leading_edge.y(), s.leading_edge.x(), s.chord, s.thickness});
