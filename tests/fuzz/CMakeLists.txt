@@ -1,5 +1,5 @@
 # Fuzz targets (libFuzzer, clang from Debian) for the readers of outside input: the workflow
-# loader's YAML layer, the Plot3D grid reader and its boundary file's, and the mode-file reader. A project of its own,
+# loader's YAML layer, the Plot3D grid reader and its boundary file's, the mode-file reader and the Nastran one. A project of its own,
 # built with clang, -fsanitize=fuzzer,address,undefined, from the readers' sources (they depend
 # on nothing else of the core). .ci/fuzz builds it and runs each target for a bounded time on
 # its seed corpus (corpus/<target>/: the shipped files and small generated ones).
@@ -31,5 +31,6 @@ endfunction()
 fuzz_target(fuzz_yaml fuzz_yaml.cpp ${root}/core/io/yaml_tree.cpp)
 fuzz_target(fuzz_plot3d fuzz_plot3d.cpp ${root}/core/io/plot3d.cpp)
 fuzz_target(fuzz_mode_file fuzz_mode_file.cpp ${root}/plugins/structure/modal/mode_file.cpp)
+fuzz_target(fuzz_nastran fuzz_nastran.cpp ${root}/plugins/structure/modal/nastran_modes.cpp)
 fuzz_target(fuzz_plot3d_boundaries fuzz_plot3d_boundaries.cpp ${root}/core/io/plot3d_boundaries.cpp
             ${root}/core/mesh/face_patch.cpp)

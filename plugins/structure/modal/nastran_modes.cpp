@@ -19,9 +19,10 @@ namespace {
 }
 
 std::string trim(std::string_view s) {
-  const auto a = s.find_first_not_of(" \t\r");
+  constexpr const char* kSpace = " \t\r\n\v\f";  // what >> splits words at
+  const auto a = s.find_first_not_of(kSpace);
   if (a == std::string_view::npos) return {};
-  const auto b = s.find_last_not_of(" \t\r");
+  const auto b = s.find_last_not_of(kSpace);
   return std::string(s.substr(a, b - a + 1));
 }
 
