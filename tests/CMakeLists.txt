@@ -55,8 +55,9 @@ add_executable(unit_tests
   unit/lusgs_lines_test.cpp
   ${PROJECT_SOURCE_DIR}/plugins/structure/modal/mode_file.cpp
   ${PROJECT_SOURCE_DIR}/plugins/structure/modal/nastran_modes.cpp
-  ${PROJECT_SOURCE_DIR}/plugins/structure/modal/surface_spline.cpp)
-target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/structure/modal)
+  ${PROJECT_SOURCE_DIR}/plugins/structure/shared/surface_spline.cpp)
+target_include_directories(unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/plugins/structure/modal
+                                              ${PROJECT_SOURCE_DIR}/plugins/structure/shared)
 target_link_libraries(unit_tests PRIVATE gustwb_test_support GTest::gtest_main)
 gtest_discover_tests(unit_tests DISCOVERY_MODE PRE_TEST)
 
@@ -90,7 +91,8 @@ add_executable(verification_tests
   verification/wake_eddy_viscosity_test.cpp
   verification/full_viscous_terms_test.cpp
   verification/wing_3d_test.cpp
-  verification/plate_modes_test.cpp)
+  verification/plate_modes_test.cpp
+  verification/plate_deformation_test.cpp)
 target_link_libraries(verification_tests PRIVATE gustwb_test_support gustwb_plate_fe
                       GTest::gtest_main)
 add_dependencies(verification_tests ${plugin_targets})

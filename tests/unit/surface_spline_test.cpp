@@ -7,7 +7,7 @@
 #include "gustwb/error.hpp"
 #include "surface_spline.hpp"
 
-namespace gustwb::modal {
+namespace gustwb::structure {
 namespace {
 
 using ::testing::HasSubstr;
@@ -75,4 +75,4 @@ TEST(SurfaceSpline, PointsOnOneLineAreRefused) {
 }
 
 }  // namespace
-}  // namespace gustwb::modal
+}  // namespace gustwb::structure

@@ -163,7 +163,7 @@ TEST(PlatePlugin, SectionLawsGiveLeissasFrequencies) {
 // body), the mirror image at y < 0 (w even in y, dw/dy odd), slopes that are the derivatives of
 // the deflection (central differences over 2 mm against the rotation, within 1 % of the tip's
 // slope: the element's w is linear over a triangle, its slopes quadratic), and off the plate
-// the nearest point's shape carried on linearly.
+// the nearest point's shape continued smoothly and boundedly.
 TEST(PlatePlugin, ShapesAreClampedMirroredAndConsistent) {
   const auto plate = test::makePlugin<StructuralModel>(
       "plate", std::string(kSquare) + "law: solid\ndepth: uniform\ndepth_m: 0.01\n");
@@ -189,9 +189,12 @@ TEST(PlatePlugin, ShapesAreClampedMirroredAndConsistent) {
     ASSERT_GT(slope, 0.0);
     EXPECT_NEAR(dw_dy, q[7].rotation.x(), 0.01 * slope) << "mode " << m + 1;
     EXPECT_NEAR(-dw_dx, q[7].rotation.y(), 0.01 * slope) << "mode " << m + 1;
-    // Off the plate: w(3.2) = w(3) - 0.2 * rotation_y (rotation_y = -dw/dx), same rotation.
-    EXPECT_NEAR(q[9].displacement.z(), q[8].displacement.z() - 0.2 * q[8].rotation.y(), 1e-12);
+    // Off the plate, 0.2 m behind the trailing edge (chord 2 m): w(3) - rotation_y 0.2 l/(l + 0.2)
+    // (rotation_y = -dw/dx), the same rotation.
+    EXPECT_NEAR(q[9].displacement.z(),
+                q[8].displacement.z() - 0.2 * (2.0 / 2.2) * q[8].rotation.y(), 1e-12);
     EXPECT_EQ(q[9].rotation, q[8].rotation);
+    EXPECT_NE(q[8].rotation.y(), 0.0);
   }
 }
 
@@ -221,7 +224,8 @@ TEST(PlatePlugin, InconsistentKeysAreNamed) {
   } catch (const Error& e) {
     text = e.what();
   }
-  EXPECT_THAT(text, ::testing::HasSubstr("planform: wing needs the workflow's geometry section with a wing"));
+  EXPECT_THAT(text, ::testing::HasSubstr(
+                        "planform: wing needs the workflow's geometry section with a wing"));
 }
 
 }  // namespace

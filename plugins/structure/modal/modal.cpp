@@ -22,7 +22,7 @@
 namespace {
 
 using gustwb::modal::ModeFile;
-using gustwb::modal::SurfaceSpline;
+using gustwb::structure::SurfaceSpline;
 
 class Modal final : public gustwb::StructuralModel {
  public:

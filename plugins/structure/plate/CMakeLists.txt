@@ -7,5 +7,6 @@ set_target_properties(gustwb_plate_fe PROPERTIES POSITION_INDEPENDENT_CODE ON
 target_include_directories(gustwb_plate_fe PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gustwb_plate_fe PUBLIC gustwb::core Spectra::Spectra)
 
-gustwb_add_plugin(structure plate SOURCES plate.cpp LIBRARIES gustwb_plate_fe)
+gustwb_add_plugin(structure plate SOURCES plate.cpp ../shared/surface_spline.cpp
+                  LIBRARIES gustwb_plate_fe)
 target_include_directories(gustwb_structure_plate PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../shared)

@@ -78,28 +78,10 @@ PlateMesh meshPlanform(const Planform& planform, int chordwise, int spanwise) {
   return mesh;
 }
 
-PlatePoint locate(const PlateMesh& mesh, const Planform& planform, const Eigen::Vector2d& p) {
+Eigen::Vector2d nearestPoint(const Planform& planform, const Eigen::Vector2d& p) {
   const PlanformStation s = planform.at(p.y());
   const double xi = std::clamp((p.x() - s.x_le) / s.chord, 0.0, 1.0);
-  PlatePoint out;
-  out.on_plate = Eigen::Vector2d(s.x_le + xi * s.chord, s.y);
-  const auto row = std::upper_bound(mesh.rows.begin(), mesh.rows.end(), s.y);
-  const int j = std::clamp(int(row - mesh.rows.begin()) - 1, 0, int(mesh.rows.size()) - 2);
-  const int i = std::clamp(int(xi * mesh.chordwise), 0, mesh.chordwise - 1);
-  // The cell's two triangles: the one the point lies in (the larger least area coordinate; a
-  // point of the cell in (xi, y) may lie a rounding outside both in x-y, where the cell's
-  // diagonal is a straight line of x-y but not of (xi, y)).
-  const std::size_t first = 2 * (std::size_t(j) * std::size_t(mesh.chordwise) + std::size_t(i));
-  double best = -1e300;
-  for (const std::size_t e : {first, first + 1}) {
-    const Eigen::Vector3d L = areaCoordinates(mesh.triangle(e), out.on_plate);
-    if (L.minCoeff() > best) {
-      best = L.minCoeff();
-      out.triangle = e;
-      out.L = L;
-    }
-  }
-  return out;
+  return {s.x_le + xi * s.chord, s.y};
 }
 
 }  // namespace gustwb::plate

@@ -55,13 +55,7 @@ struct PlateMesh {
 // least one a panel).
 PlateMesh meshPlanform(const Planform& planform, int chordwise, int spanwise);
 
-// Where a point falls on the plate: the triangle and the area coordinates of the plate's point
-// nearest to it in (xi, y) (the point itself when it lies over the plate), and that point [m].
-struct PlatePoint {
-  std::size_t triangle = 0;
-  Eigen::Vector3d L = Eigen::Vector3d::Zero();
-  Eigen::Vector2d on_plate = Eigen::Vector2d::Zero();
-};
-PlatePoint locate(const PlateMesh& mesh, const Planform& planform, const Eigen::Vector2d& p);
+// The plate's point nearest p in (xi, y): p itself when it lies over the plate [m].
+Eigen::Vector2d nearestPoint(const Planform& planform, const Eigen::Vector2d& p);
 
 }  // namespace gustwb::plate

@@ -11,10 +11,21 @@
 // mass factor for what the skins do not carry (ribs, spars, systems); the depth uniform or
 // parabolic, h = 4 (t/c) c xi (1 - xi), xi the chordwise fraction.
 //
-// Points off the plate: those inboard of the root (the body) do not move; others take the
-// shape of the plate's nearest point carried on linearly (w + beta . dr); a point at y < 0
-// takes its mirror image's (the plate's modes are symmetric: the paper's symmetric motion).
+// The shapes reach the aerodynamic surface and the volume grid through the surface spline of
+// Harder and Desmarais (surface_spline.hpp) fitted to the plate's nodal deflections: smooth
+// everywhere (a piecewise interpolation of the elements has kinks that fold the thin cells of a
+// grid at the leading edge beyond the tip), its slopes the rotations. Points off the plate:
+// those inboard of the root (the body) do not move; others take the shape of the plate's
+// nearest point p0 (in the chordwise fraction and span) continued smoothly and boundedly,
+//
+//   w(p) = w(p0) + grad w(p0) . dr  l / (l + |dr|),   dr = p - p0,  l = the local chord at p0,
+//
+// once differentiable at the plate's edge and bounded far from it (the spline's own, or any
+// linear, continuation grows with the distance: it halved cell volumes beyond the tip of a
+// twisted wing); the rotations are those at p0. A point at y < 0 takes its mirror image's (the
+// plate's modes are symmetric: the paper's symmetric motion).
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <sstream>
 
@@ -24,6 +35,7 @@
 #include "planform.hpp"
 #include "plate_modes.hpp"
 #include "rigid_freedoms.hpp"
+#include "surface_spline.hpp"
 
 namespace {
 
@@ -124,6 +136,7 @@ class Plate final : public gustwb::StructuralModel {
     }
     modes_ =
         plate::plateModes(mesh_, p.real("poisson_ratio"), law, masses, int(p.integer("modes")));
+    fitSpline();
     std::ostringstream hz;
     for (const double omega : modes_.omega) hz << ' ' << omega / (2.0 * std::numbers::pi);
     context.log->info(
@@ -153,19 +166,16 @@ class Plate final : public gustwb::StructuralModel {
         for (std::size_t m = 0; m < n_modes; ++m) out[(first + m) * n + k] = {};
         continue;
       }
-      const plate::PlatePoint at = plate::locate(mesh_, planform_, q);
-      const plate::Triangle t = mesh_.triangle(at.triangle);
-      const plate::RotationMatrix R = plate::rotationMatrix(t, at.L);
-      const auto& corners = mesh_.triangles[at.triangle];
-      const Eigen::Vector2d offset = q - at.on_plate;
+      const Eigen::Vector2d p0 = plate::nearestPoint(planform_, q);
+      const Eigen::Vector2d dr = q - p0;
+      const double chord = planform_.at(p0.y()).chord;
+      const Eigen::Vector2d lever = dr * (chord / (chord + dr.norm()));
+      const Eigen::MatrixXd at = spline_->basis({p0.x(), p0.y(), 0.0}) * coefficients_;
       for (std::size_t m = 0; m < n_modes; ++m) {
-        Eigen::Matrix<double, 9, 1> qe;
-        for (int c = 0; c < 3; ++c)
-          qe.segment<3>(3 * c) = modes_.shapes.col(Eigen::Index(m)).segment<3>(3 * corners[c]);
-        const Eigen::Vector2d beta = R * qe;
-        const double w = at.L[0] * qe[0] + at.L[1] * qe[3] + at.L[2] * qe[6] + beta.dot(offset);
-        out[(first + m) * n + k] = {Eigen::Vector3d(0.0, 0.0, w),
-                                    Eigen::Vector3d(side * beta.y(), -beta.x(), 0.0)};
+        const auto c = Eigen::Index(m);
+        const Eigen::Vector2d slope(at(1, c), at(2, c));
+        out[(first + m) * n + k] = {Eigen::Vector3d(0.0, 0.0, at(0, c) + slope.dot(lever)),
+                                    Eigen::Vector3d(side * slope.y(), -slope.x(), 0.0)};
       }
     }
   }
@@ -235,11 +245,37 @@ class Plate final : public gustwb::StructuralModel {
     };
   }
 
+  // The spline through the plate's nodes (every node up to kSplineNodes, else every s-th row and
+  // column, the edges kept), its coefficients a mode a column.
+  void fitSpline() {
+    const int columns = mesh_.chordwise + 1, rows = int(mesh_.rows.size());
+    int stride = 1;
+    while (((columns - 1) / stride + 2) * ((rows - 1) / stride + 2) > kSplineNodes) ++stride;
+    const auto picked = [&](int n, int count) { return n % stride == 0 || n == count - 1; };
+    std::vector<Eigen::Vector3d> nodes;
+    std::vector<int> index;
+    for (int j = 0; j < rows; ++j)
+      for (int i = 0; i < columns; ++i)
+        if (picked(i, columns) && picked(j, rows)) {
+          const Eigen::Vector2d& x = mesh_.nodes[std::size_t(mesh_.node(i, j))];
+          nodes.emplace_back(x.x(), x.y(), 0.0);
+          index.push_back(mesh_.node(i, j));
+        }
+    spline_ = std::make_unique<gustwb::structure::SurfaceSpline>(nodes);
+    Eigen::MatrixXd w(Eigen::Index(nodes.size()), modes_.shapes.cols());
+    for (std::size_t k = 0; k < index.size(); ++k)
+      w.row(Eigen::Index(k)) = modes_.shapes.row(3 * index[k]);
+    coefficients_ = spline_->fitColumns(w);
+  }
+
+  static constexpr int kSplineNodes = 1500;
   gustwb::structure::RigidFreedoms rigid_;
   plate::Planform planform_;
   plate::PlateMesh mesh_;
   double zeta_;
   plate::PlateModes modes_;
+  std::unique_ptr<gustwb::structure::SurfaceSpline> spline_;
+  Eigen::MatrixXd coefficients_;
 };
 
 void registerAll(gustwb::PluginRegistrar& r) {

@@ -13,7 +13,7 @@
 #include <Eigen/Core>
 #include <Eigen/LU>
 
-namespace gustwb::modal {
+namespace gustwb::structure {
 
 class SurfaceSpline {
  public:
@@ -23,13 +23,18 @@ class SurfaceSpline {
 
   // Coefficients (c_1..c_N, a0, a1, a2) interpolating values at the points.
   Eigen::VectorXd fit(const Eigen::VectorXd& values) const;
+  // Coefficients for several sets of values at once, one a column.
+  Eigen::MatrixXd fitColumns(const Eigen::MatrixXd& values) const;
+  // The spline's basis at p: rows (value, d/dx, d/dy), so that B * coefficients gives the value
+  // and the gradient of every fitted column at once.
+  Eigen::Matrix<double, 3, Eigen::Dynamic> basis(const Eigen::Vector3d& p) const;
   // The spline's value and gradient (d/dx, d/dy) at p.
   double value(const Eigen::VectorXd& coefficients, const Eigen::Vector3d& p) const;
   Eigen::Vector2d gradient(const Eigen::VectorXd& coefficients, const Eigen::Vector3d& p) const;
 
  private:
   std::vector<Eigen::Vector2d> nodes_;
-  Eigen::FullPivLU<Eigen::MatrixXd> lu_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 };
 
-}  // namespace gustwb::modal
+}  // namespace gustwb::structure

@@ -2,11 +2,17 @@
 
 #include <cmath>
 
+#include <Eigen/Eigenvalues>
+
 #include "gustwb/error.hpp"
 
-namespace gustwb::modal {
+namespace gustwb::structure {
 
 namespace {
+
+constexpr const char* kCollinear =
+    "surface spline: the structural points lie on one line (or coincide) in the x-y plane; the "
+    "plate spline needs points that span the planform";
 
 // r^2 ln r, continuous at r = 0.
 double kernel(double r2) {
@@ -32,17 +38,46 @@ SurfaceSpline::SurfaceSpline(std::span<const Eigen::Vector3d> points) {
     a(i, n + 1) = a(n + 1, i) = nodes_[i].x();
     a(i, n + 2) = a(n + 2, i) = nodes_[i].y();
   }
-  lu_.compute(a);
-  if (!lu_.isInvertible())
-    throw Error(
-        "surface spline: the structural points lie on one line (or coincide) in the x-y "
-        "plane; the plate spline needs points that span the planform");
+  // The spline exists for distinct points that span the plane: the points' spread (their x-y
+  // covariance) must have two directions, and the factored system a reciprocal condition
+  // number above rounding (coincident points make it singular).
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& q : nodes_) mean += q / double(n);
+  Eigen::Matrix2d spread = Eigen::Matrix2d::Zero();
+  for (const auto& q : nodes_) spread += (q - mean) * (q - mean).transpose();
+  const Eigen::Vector2d extent =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(spread).eigenvalues();
+  if (!(extent[0] > 1e-12 * extent[1])) throw Error(kCollinear);
+  lu_.compute(a);  // partial pivoting: O(n^3 / 3), a third of full pivoting's work
+  if (!(lu_.rcond() > 1e-14)) throw Error(kCollinear);
 }
 
 Eigen::VectorXd SurfaceSpline::fit(const Eigen::VectorXd& values) const {
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(nodes_.size()) + 3);
   rhs.head(values.size()) = values;
   return lu_.solve(rhs);
+}
+
+Eigen::MatrixXd SurfaceSpline::fitColumns(const Eigen::MatrixXd& values) const {
+  Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(nodes_.size()) + 3, values.cols());
+  rhs.topRows(values.rows()) = values;
+  return lu_.solve(rhs);
+}
+
+Eigen::Matrix<double, 3, Eigen::Dynamic> SurfaceSpline::basis(const Eigen::Vector3d& p) const {
+  const auto n = Eigen::Index(nodes_.size());
+  const Eigen::Vector2d q(p.x(), p.y());
+  Eigen::Matrix<double, 3, Eigen::Dynamic> B(3, n + 3);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const Eigen::Vector2d d = q - nodes_[std::size_t(j)];
+    const double r2 = d.squaredNorm();
+    B(0, j) = kernel(r2);
+    B.block<2, 1>(1, j) = kernelSlope(r2) * d;
+  }
+  B.col(n) << 1.0, 0.0, 0.0;
+  B.col(n + 1) << q.x(), 1.0, 0.0;
+  B.col(n + 2) << q.y(), 0.0, 1.0;
+  return B;
 }
 
 double SurfaceSpline::value(const Eigen::VectorXd& c, const Eigen::Vector3d& p) const {
@@ -65,4 +100,4 @@ Eigen::Vector2d SurfaceSpline::gradient(const Eigen::VectorXd& c, const Eigen::V
   return g;
 }
 
-}  // namespace gustwb::modal
+}  // namespace gustwb::structure
