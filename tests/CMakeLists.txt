@@ -283,6 +283,21 @@ add_test(NAME coupled.wing_gust_3d.history
 set_tests_properties(coupled.wing_gust_3d.history PROPERTIES
   DEPENDS coupled.wing_gust_3d
   PASS_REGULAR_EXPRESSION "F1 [[]N[]],CY,Cl,Cn,root_bending [[]N m[]],root_torsion [[]N m[]]\n0,.*\n10,")
+# Its flexible twin (issue 16): the wing a clamped plate, the grid deformed by four plate modes
+# every subiteration; the first bending responds to the gust: q2 = 6.49e-5 at step 10 when
+# written, held to a factor of two either way (a lost, doubled or sign-flipped coupling fails).
+add_test(NAME coupled.wing_gust_3d_flexible
+         COMMAND gustwb run ${CMAKE_CURRENT_SOURCE_DIR}/coupled/wing_gust_3d_flexible.yaml
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/runs/wing_gust_3d_flexible --force)
+set_tests_properties(coupled.wing_gust_3d_flexible PROPERTIES
+  PASS_REGULAR_EXPRESSION "done: 10 steps in [0-9.]+ s; peak dn = [0-9.]+ g at t = 2 c/V"
+  FAIL_REGULAR_EXPRESSION "error")
+add_test(NAME coupled.wing_gust_3d_flexible.q2
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/wing_gust_3d_flexible/history.csv "q2 [-]"
+                 3.2e-5 1.3e-4)
+set_tests_properties(coupled.wing_gust_3d_flexible.q2 PROPERTIES
+  DEPENDS coupled.wing_gust_3d_flexible)
 # The M 2 rectangular wing, coarse: CL within 2 % of linear theory's 0.034489 at 1 deg
 # (0.0338-0.0351 as the log rounds it; measured 0.03498 coarse, 0.03509 medium).
 set_tests_properties(workflow.run.supersonic_rectangular_wing.coarse PROPERTIES

@@ -1,5 +1,5 @@
 # Benchmarks (Google Benchmark): built with the tests, run by hand, never timed in a test.
-foreach(bench bench_coupling bench_flow bench_unsteady bench_viscous)
+foreach(bench bench_coupling bench_deformation bench_flow bench_unsteady bench_viscous)
   add_executable(${bench} ${bench}.cpp)
   target_link_libraries(${bench} PRIVATE gustwb_test_support benchmark::benchmark
                                          benchmark::benchmark_main)
