@@ -84,6 +84,7 @@ add_library(gustwb_core SHARED
   atmosphere/isa.cpp
   dynamics/modal_integrator.cpp
   dynamics/modal_projection.cpp
+  dynamics/matrix_pencil.cpp
   aero/quasi_steady.cpp
   aero/cfd_model.cpp
   aero/builtins.cpp
@@ -121,7 +122,7 @@ target_include_directories(gustwb_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE
 target_link_libraries(gustwb_core_internal INTERFACE gustwb_core yaml-cpp ${CGNS_LIBRARY})
 target_include_directories(gustwb_core_internal SYSTEM INTERFACE ${CGNS_INCLUDE_DIR})
 
-add_executable(gustwb app/main.cpp app/commands.cpp)
+add_executable(gustwb app/main.cpp app/commands.cpp app/damping_command.cpp)
 # The renderer (render/) is linked by name: that folder is configured after this one.
 target_link_libraries(gustwb PRIVATE gustwb::core_internal gustwb_render CLI11::CLI11)
 set_target_properties(gustwb PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -39,6 +39,7 @@ add_executable(unit_tests
   unit/modal_integrator_test.cpp
   unit/mode_file_test.cpp
   unit/nastran_modes_test.cpp
+  unit/matrix_pencil_test.cpp
   unit/history_writer_test.cpp
   unit/run_directory_test.cpp
   unit/surface_spline_test.cpp
@@ -151,6 +152,20 @@ add_test(NAME workflow.files.nastran_panel_modes
 set_tests_properties(workflow.files.nastran_panel_modes PROPERTIES
   DEPENDS workflow.run.nastran_panel_modes
   PASS_REGULAR_EXPRESSION "2,nastran_1,elastic,5,[0-9.]+,[0-9.]+,120,kg m\\^2,-,0[.]02\n3,nastran_2,elastic,12,[0-9.]+,[0-9.]+,45,kg m\\^2,-,0[.]02")
+# gustwb damping on the shipped plunge-and-pitch gust run (after the gust, t >= 60 c/V): the short
+# period at f c/V = 0.0119 the workflow's cm_alpha was chosen for (measured 0.011869, damping
+# ratio 0.0789), fitted to a residual below 1e-9.
+add_test(NAME workflow.damping.sst_quasi_steady_1mcos_pitch
+         COMMAND gustwb damping ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_1mcos_pitch
+                 --column "theta [deg]" --from 60)
+set_tests_properties(workflow.damping.sst_quasi_steady_1mcos_pitch PROPERTIES
+  DEPENDS workflow.run.sst_quasi_steady_1mcos_pitch
+  PASS_REGULAR_EXPRESSION "residual [0-9.]+e-(1[0-9]|0[9])\n.*\n   1 +1[.]1783[0-9]* +0[.]01186[0-9]* +0[.]0788[0-9]*")
+add_test(NAME workflow.damping.no_such_column
+         COMMAND gustwb damping ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_1mcos_pitch
+                 --column "q9 [-]")
+set_tests_properties(workflow.damping.no_such_column PROPERTIES
+  DEPENDS workflow.run.sst_quasi_steady_1mcos_pitch WILL_FAIL TRUE)
 # A 2D steady run draws its convergence and its Cp with the measured points the workflow names
 # (the RAE 2822's 52 upper taps over plots/cp.png).
 add_test(NAME workflow.files.rae2822_case9.plots

@@ -30,7 +30,17 @@ struct RenderOptions {
   bool plots_only = false;                  // no images of the field outputs
 };
 
+struct DampingOptions {
+  std::filesystem::path run_dir;
+  std::string column;          // a history column, "q2 [-]"
+  std::optional<double> from;  // window start [c/V]
+  std::optional<double> to;    // window end [c/V]
+  int order = 0;               // poles to fit (0: from the singular values)
+};
+
 int run(const RunOptions& options);
+// The frequencies and damping ratios in a history column (damping_command.cpp).
+int damping(const DampingOptions& options);
 // The images and plots of a finished run again, from its files (no solver).
 int render(const RenderOptions& options);
 int check(const std::filesystem::path& workflow, const std::vector<std::string>& overrides = {});

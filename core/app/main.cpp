@@ -5,7 +5,10 @@
 //                 [--plots-only]
 //   gustwb check FILE [--set PATH=VALUE ...]
 //   gustwb plugins [KIND [NAME [SECTION]]]
+//   gustwb damping RUN_DIR --column NAME [--from T] [--to T] [--order M]
 //   gustwb --version
+#include <cmath>
+
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
@@ -56,6 +59,18 @@ int main(int argc, char** argv) {
   plugins->add_option("SECTION", section,
                       "One nested section of its parameters (grid, viscous, loads.x ...)");
 
+  gustwb::app::DampingOptions damping_options;
+  double from = std::nan(""), to = std::nan("");
+  auto* damping = cli.add_subcommand(
+      "damping", "Frequencies and damping ratios in a history column (matrix pencil)");
+  damping->add_option("RUN_DIR", damping_options.run_dir, "A run directory")->required();
+  damping->add_option("--column", damping_options.column, "A column of history.csv: \"q2 [-]\"")
+      ->required();
+  damping->add_option("--from", from, "Window start, t [c/V]");
+  damping->add_option("--to", to, "Window end, t [c/V]");
+  damping->add_option("--order", damping_options.order, "Poles to fit (default: from the data)")
+      ->check(CLI::NonNegativeNumber);
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -74,5 +89,10 @@ int main(int argc, char** argv) {
   }
   if (*check) return gustwb::app::check(check_file, check_overrides);
   if (*plugins) return gustwb::app::plugins(kind, name, section);
+  if (*damping) {
+    if (!std::isnan(from)) damping_options.from = from;
+    if (!std::isnan(to)) damping_options.to = to;
+    return gustwb::app::damping(damping_options);
+  }
   return gustwb::app::kExitBadInput;
 }
