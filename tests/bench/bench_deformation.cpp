@@ -1,6 +1,6 @@
 // The cost of a deforming wing grid (issue 16): the swept wing of support/plate_wing_case.hpp on
-// its C-H grid (coarse, level 0: 24576 cells; medium, level 1: 196608), a subiteration of the
-// time-accurate solver (one LU-SGS sweep pair, one multigrid level) on the fixed grid, with the
+// its C-H grid (coarse, level 0: 18432 cells; medium, level 1: 147456), a subiteration of the
+// time-accurate solver (one LU-SGS sweep pair, or a 3-level W-cycle) on the fixed grid, with the
 // grid moved rigidly (a plunge: metrics, swept volumes and grid fluxes rebuilt), and deformed
 // by the plate's four modes; and the deformation alone (GridMotion::place with four modes, then
 // UnsteadyFlow::moveGrid). Items are cells: items_per_second inverts to seconds per cell per
@@ -16,7 +16,7 @@ namespace gustwb::flow {
 namespace {
 
 struct Case {
-  explicit Case(int level) : wing(1.0, 10.0, level) {
+  explicit Case(int level, int multigrid_levels = 1) : wing(1.0, 10.0, level) {
     std::vector<FlowBlock> blocks;
     for (const auto& b : wing.grid.blocks) blocks.push_back(makeFlowBlock(b));
     solver =
@@ -24,7 +24,7 @@ struct Case {
                                      freestream(0.84, 3.06 * test::kDeg), Reconstruction{});
     solver->initializeFreestream();
     for (int it = 0; it < 20; ++it) solver->iterate(20.0, 1.0);
-    unsteady = std::make_unique<UnsteadyFlow>(*solver, 1, 1.0);
+    unsteady = std::make_unique<UnsteadyFlow>(*solver, multigrid_levels, 1.0);
     unsteady->beginStep(0.2, 0.5);
   }
   // case 1: plunge (q = 0, a translation); 2: the four plate modes.
@@ -44,9 +44,10 @@ struct Case {
   std::vector<mesh::StructuredBlock> placed;
 };
 
-// range(0): grid level; range(1): 0 fixed grid, 1 moved rigidly, 2 deformed by the modes.
+// range(0): grid level; range(1): 0 fixed grid, 1 moved rigidly, 2 deformed by the modes;
+// range(2): multigrid levels (1: one LU-SGS sweep pair; 3: a W-cycle).
 void BM_WingSubiteration(benchmark::State& state) {
-  Case c(int(state.range(0)));
+  Case c(int(state.range(0)), int(state.range(2)));
   double s = 0.0;
   for (auto _ : state) {
     if (state.range(1) > 0) c.unsteady->moveGrid(c.grids(int(state.range(1)), std::sin(s += 0.1)));
@@ -55,8 +56,8 @@ void BM_WingSubiteration(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(c.solver->cells()));
 }
 BENCHMARK(BM_WingSubiteration)
-    ->ArgsProduct({{0, 1}, {0, 1, 2}})
-    ->ArgNames({"level", "case"})
+    ->ArgsProduct({{0, 1}, {0, 1, 2}, {1, 3}})
+    ->ArgNames({"level", "case", "mg"})
     ->Unit(benchmark::kMillisecond);
 
 // The deformation alone: placing the grid by the four modes, and moving the solver's grid to it.
