@@ -85,6 +85,7 @@ add_library(gustwb_core SHARED
   dynamics/modal_integrator.cpp
   dynamics/modal_projection.cpp
   dynamics/matrix_pencil.cpp
+  dynamics/history_damping.cpp
   aero/quasi_steady.cpp
   aero/cfd_model.cpp
   aero/builtins.cpp
@@ -92,6 +93,7 @@ add_library(gustwb_core SHARED
   case/resume_compatibility.cpp
   coupling/time_loop.cpp
   coupling/gust_in_time.cpp
+  coupling/sweep.cpp
   coupling/coupled_run.cpp)
 add_library(gustwb::core ALIAS gustwb_core)
 target_include_directories(gustwb_core
@@ -122,7 +124,8 @@ target_include_directories(gustwb_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE
 target_link_libraries(gustwb_core_internal INTERFACE gustwb_core yaml-cpp ${CGNS_LIBRARY})
 target_include_directories(gustwb_core_internal SYSTEM INTERFACE ${CGNS_INCLUDE_DIR})
 
-add_executable(gustwb app/main.cpp app/commands.cpp app/damping_command.cpp)
+add_executable(gustwb app/main.cpp app/commands.cpp app/damping_command.cpp
+                      app/sweep_command.cpp)
 # The renderer (render/) is linked by name: that folder is configured after this one.
 target_link_libraries(gustwb PRIVATE gustwb::core_internal gustwb_render CLI11::CLI11)
 set_target_properties(gustwb PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -7,6 +7,7 @@ add_library(gustwb_render SHARED
   line_plot.cpp
   history_plots.cpp
   section_plots.cpp
+  sweep_plots.cpp
   convergence_plots.cpp
   field_snapshot.cpp
   field_series.cpp

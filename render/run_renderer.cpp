@@ -16,6 +16,7 @@
 #include "render/history_plots.hpp"
 #include "render/mode_images.hpp"
 #include "render/section_plots.hpp"
+#include "render/sweep_plots.hpp"
 
 namespace gustwb::render {
 
@@ -148,6 +149,19 @@ void RunRenderer::drawModes(const Workflow& wf, const StructuralModel& structure
     imagesFailed(e.what());
   }
   image_seconds_ += since(t0);
+}
+
+void RunRenderer::drawSweep(const SweepSettings& sweep, const std::vector<SweepRow>& rows) {
+  if (!displayReady()) return;
+  const auto t0 = Clock::now();
+  try {
+    plots_written_ += long(writeSweepPlots(sweep, rows, case_name_, run_dir_ / "plots").size());
+  } catch (const Error& e) {
+    imagesFailed(e.what());
+  } catch (const std::exception& e) {
+    imagesFailed(e.what());
+  }
+  plot_seconds_ += since(t0);
 }
 
 void RunRenderer::drawPlots(const std::string& main_label) {

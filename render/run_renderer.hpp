@@ -21,6 +21,7 @@
 
 #include "case/workflow.hpp"
 #include "coupling/coupled_run.hpp"
+#include "coupling/sweep.hpp"
 #include "render/headless_display.hpp"
 #include "render/image_settings.hpp"
 
@@ -41,6 +42,8 @@ class RunRenderer {
   void drawImages(const FieldSnapshot& snapshot);
   // The structure's elastic modes as images of the wing (mode_images.hpp), once, at the start.
   void drawModes(const Workflow& workflow, const StructuralModel& structure);
+  // A sweep's plots (sweep_plots.hpp), at its end.
+  void drawSweep(const SweepSettings& sweep, const std::vector<SweepRow>& rows);
   // The plots of every history of the run; at the end of a run, or again later.
   void drawPlots(const std::string& main_label);
   // One log line: what was written, and what it cost per field output.

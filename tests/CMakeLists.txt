@@ -40,6 +40,7 @@ add_executable(unit_tests
   unit/mode_file_test.cpp
   unit/nastran_modes_test.cpp
   unit/matrix_pencil_test.cpp
+  unit/sweep_test.cpp
   unit/history_writer_test.cpp
   unit/run_directory_test.cpp
   unit/surface_spline_test.cpp
@@ -120,6 +121,7 @@ set(shipped_workflows
   sst_quasi_steady_1mcos
   sst_quasi_steady_1mcos_pitch
   sst_quasi_steady_harmonic
+  sst_quasi_steady_gust_sweep
   sst_plate_modes)
 foreach(wf IN LISTS shipped_workflows)
   add_test(NAME workflow.check.${wf}
@@ -313,6 +315,32 @@ add_test(NAME coupled.wing_gust_3d_flexible.q2
                  3.2e-5 1.3e-4)
 set_tests_properties(coupled.wing_gust_3d_flexible.q2 PROPERTIES
   DEPENDS coupled.wing_gust_3d_flexible)
+# Sweeps (issues 16 and 19): the shipped gust-gradient sweep writes a row a case and its plot;
+# the pitch-damping sweep finds where the short period's damping crosses zero, against the closed
+# form Cm_q = 2 CL_alpha I_yy / (m c^2) = 3.0912 (see its header: linear interpolation between
+# the cases puts it at 3.0897; 3.085-3.095 is that and the fit's error, 1e-6 in damping).
+add_test(NAME workflow.files.sst_quasi_steady_gust_sweep
+         COMMAND ${CMAKE_COMMAND} -E cat
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_gust_sweep/sweep.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_gust_sweep/plots/sweep_peak.png)
+set_tests_properties(workflow.files.sst_quasi_steady_gust_sweep PROPERTIES
+  DEPENDS workflow.run.sst_quasi_steady_gust_sweep
+  PASS_REGULAR_EXPRESSION "case,gust.gradient_chords,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]]\ncase_1,3.27,[0-9.]+,[-0-9.]+,[0-9.]+\n.*case_7,38.85,[0-9.]+,")
+add_test(NAME coupled.sweep_pitch_damping
+         COMMAND gustwb run ${CMAKE_CURRENT_SOURCE_DIR}/coupled/sweep_pitch_damping.yaml
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_pitch_damping --force)
+set_tests_properties(coupled.sweep_pitch_damping PROPERTIES
+  PASS_REGULAR_EXPRESSION "the damping of 'theta [[]deg[]]' crosses zero at aerodynamics[.]cm_q_per_rad = 3[.]0(8[5-9]|9[0-4])[0-9]* [(]between cases 3 and 4[)]"
+  FAIL_REGULAR_EXPRESSION "error")
+# A sweep over a key the case does not have is refused before any case runs, naming the case.
+add_test(NAME cli.sweep_of_an_unknown_key_is_refused
+         COMMAND ${CMAKE_COMMAND} -DGUSTWB=$<TARGET_FILE:gustwb>
+                 -DWORKFLOW=${CMAKE_CURRENT_SOURCE_DIR}/coupled/sweep_pitch_damping.yaml
+                 -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_unknown_key -DEXPECTED_STATUS=1
+                 -DSET=sweep.key=aerodynamics.cm_qq_per_rad
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_expect_status.cmake)
+set_tests_properties(cli.sweep_of_an_unknown_key_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "sweep case 1 of 5 [(]aerodynamics.cm_qq_per_rad=-2[)]: [^\n]*cm_qq_per_rad: unknown key; did you mean 'cm_q_per_rad'")
 # The M 2 rectangular wing, coarse: CL within 2 % of linear theory's 0.034489 at 1 deg
 # (0.0338-0.0351 as the log rounds it; measured 0.03498 coarse, 0.03509 medium).
 set_tests_properties(workflow.run.supersonic_rectangular_wing.coarse PROPERTIES
@@ -406,7 +434,7 @@ set_tests_properties(restart.stop_and_resume PROPERTIES
   PASS_REGULAR_EXPRESSION "history.csv, subiterations.csv and the field series identical")
 add_test(NAME cli.plugins_lists_every_plugin COMMAND gustwb plugins)
 set_tests_properties(cli.plugins_lists_every_plugin PROPERTIES
-  PASS_REGULAR_EXPRESSION "flux \\(3\\):.*hlle.*hllew.*roe.*gust \\(3\\):.*harmonic.*one_minus_cosine.*sharp_edged.*structure \\(3\\):.*modal.*rigid_plunge.*rigid_plunge_pitch")
+  PASS_REGULAR_EXPRESSION "flux \\(3\\):.*hlle.*hllew.*roe.*gust \\(3\\):.*harmonic.*one_minus_cosine.*sharp_edged.*structure \\(4\\):.*modal.*plate.*rigid_plunge.*rigid_plunge_pitch")
 # Nested schemas are discoverable: every key of a section, and one section by name.
 add_test(NAME cli.plugins_shows_a_nested_section COMMAND gustwb plugins aerodynamics cfd grid)
 set_tests_properties(cli.plugins_shows_a_nested_section PROPERTIES

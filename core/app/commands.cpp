@@ -1,4 +1,5 @@
 #include "app/commands.hpp"
+#include "app/run_log.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -35,31 +36,6 @@ namespace {
 void printError(const Error& e) {
   for (const auto& d : e.diagnostics()) std::cerr << d << "\n";
 }
-
-// The console from the start; the run's log file joins the same distributing sink once the run
-// directory exists, so the loggers handed to plugins before then write to it too.
-struct RunLog {
-  std::shared_ptr<spdlog::sinks::dist_sink_mt> sinks =
-      std::make_shared<spdlog::sinks::dist_sink_mt>();
-  std::shared_ptr<spdlog::logger> log;
-
-  RunLog() {
-    auto console = std::make_shared<spdlog::sinks::stdout_color_sink_mt>();
-    console->set_level(spdlog::level::info);
-    console->set_pattern("%^%l%$ %v");
-    sinks->add_sink(console);
-    log = std::make_shared<spdlog::logger>("gustwb", sinks);
-    log->set_level(spdlog::level::debug);
-    log->flush_on(spdlog::level::info);
-  }
-  // truncate: a new run's log; a resumed run appends to the first part's.
-  void addFile(const std::filesystem::path& file, bool truncate = true) {
-    auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), truncate);
-    sink->set_level(spdlog::level::debug);
-    sink->set_pattern("[%Y-%m-%d %H:%M:%S.%e] [%n] [%l] %v");
-    sinks->add_sink(sink);
-  }
-};
 
 const std::vector<std::pair<std::string, PluginKind>> kKinds = {
     {"aerodynamics", PluginKind::Aerodynamics},
@@ -116,7 +92,9 @@ int run(const RunOptions& options) {
   try {
     PluginRegistry registry;
     registry.addBuiltins();
-    const Workflow wf = loadWorkflow(options.workflow, registry, options.overrides);
+    Workflow wf = loadWorkflow(options.workflow, registry, options.overrides);
+    if (wf.sweep.present && !options.sweep_case) return runSweep(options, wf, registry);
+    wf.sweep.present = false;  // a case of a sweep is one run
     const std::string resolved = resolvedYaml(wf);
     RunLog run_log;
     std::optional<io::Checkpoint> resume;

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "case/workflow.hpp"
+#include "plugin/registry.hpp"
+
 namespace gustwb::app {
 
 inline constexpr int kExitOk = 0;
@@ -21,6 +24,7 @@ struct RunOptions {
   bool force = false;
   std::optional<std::filesystem::path> resume;  // continue this run directory's run
   std::vector<std::string> overrides;           // --set PATH=VALUE, each
+  bool sweep_case = false;  // one case of a sweep: its sweep section is not run again
 };
 
 struct RenderOptions {
@@ -39,6 +43,8 @@ struct DampingOptions {
 };
 
 int run(const RunOptions& options);
+// A workflow's sweep (sweep_command.cpp): called by run() for a workflow with a sweep section.
+int runSweep(const RunOptions& options, const Workflow& workflow, PluginRegistry& registry);
 // The frequencies and damping ratios in a history column (damping_command.cpp).
 int damping(const DampingOptions& options);
 // The images and plots of a finished run again, from its files (no solver).

@@ -116,11 +116,32 @@ ParamSchema outputSchema() {
   return s;
 }
 
+ParamSchema sweepSchema() {
+  ParamSchema s;
+  s.string("key").required().doc(
+      "The workflow key the sweep varies, as --set names it (gust.gradient_chords, "
+      "reference.altitude_m, aerodynamics.cm_q_per_rad)");
+  s.realList("values").required().doc("Its values, one case each (RUN_DIR/case_<n>/), in order");
+  s.string("monitor").required().doc(
+      "A history column whose peak |x| each case reports in RUN_DIR/sweep.csv (\"dn [g]\")");
+  s.string("damping_column")
+      .optional()
+      .doc(
+          "A history column whose dominant mode's frequency and damping ratio each case reports "
+          "(matrix pencil), and where the damping changes sign between cases (flutter)");
+  s.real("damping_from_chords")
+      .unit("c/V")
+      .byDefault(0.0)
+      .atLeast(0.0)
+      .doc("The damping fit's window starts at this time (after the excitation)");
+  return s;
+}
+
 namespace {
 
 const std::vector<std::string> kTopKeys = {"case",         "reference", "geometry", "aerodynamics",
                                            "compare_with", "structure", "gust",     "time",
-                                           "output",       "plugins"};
+                                           "output",       "plugins",   "sweep"};
 
 PluginSelection selectPlugin(const io::YamlNode& root, const std::string& section,
                              const std::string& key, PluginKind kind,
@@ -348,6 +369,27 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
   wf.geometry = readGeometry(root.find("geometry"), base_dir, diagnostics);
   wf.time_params = section("time", timeSchema());
   wf.output_params = section("output", outputSchema());
+  if (root.find("sweep")) {
+    wf.sweep_params = section("sweep", sweepSchema());
+    if (wf.sweep_params.has("key")) {
+      wf.sweep.present = true;
+      wf.sweep.key = wf.sweep_params.string("key");
+      wf.sweep.values = wf.sweep_params.realList("values");
+      wf.sweep.monitor = wf.sweep_params.string("monitor");
+      if (wf.sweep_params.has("damping_column"))
+        wf.sweep.damping_column = wf.sweep_params.string("damping_column");
+      wf.sweep.damping_from = wf.sweep_params.real("damping_from_chords");
+      if (wf.sweep.key.rfind("sweep", 0) == 0 || wf.sweep.key == "case")
+        diagnostics.error(wf.sweep_params.where("key"), "sweep.key",
+                          "expected a key of the case (reference, aerodynamics, structure, "
+                          "gust, time...), found '" +
+                              wf.sweep.key + "'");
+      if (wf.sweep.values.size() > 1000)
+        diagnostics.error(
+            wf.sweep_params.where("values"), "sweep.values",
+            "expected at most 1000 cases, found " + std::to_string(wf.sweep.values.size()));
+    }
+  }
 
   wf.aerodynamics = selectPlugin(root, "aerodynamics", "model", PluginKind::Aerodynamics, registry,
                                  base_dir, diagnostics);
@@ -455,6 +497,7 @@ std::string resolvedYaml(const Workflow& wf) {
                      wf.time.dt * r.timeScale(), wf.time.dt * double(wf.time.steps),
                      wf.time.dt * double(wf.time.steps) * r.timeScale());
   writeSection(out, "output", outputSchema(), wf.output_params);
+  if (wf.sweep.present) writeSection(out, "sweep", sweepSchema(), wf.sweep_params);
   if (!wf.plugin_paths.empty()) {
     out << "plugins:\n  paths:\n";
     for (const auto& p : wf.plugin_paths) out << "    - " << formatValue(p.string()) << "\n";

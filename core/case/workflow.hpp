@@ -45,6 +45,19 @@ struct OutputSettings {
   double deformation_scale = 1.0;    // displacement magnification in deformation images
 };
 
+// A sweep: the workflow run once a value of one of its keys (the gust gradient, the altitude,
+// a derivative), each case a run directory of its own, and per case the peak of a monitored
+// history column and, optionally, the frequency and damping ratio of another (the matrix pencil):
+// the search of the critical gust (CS-25.341(a)) and the flutter sweep over dynamic pressure.
+struct SweepSettings {
+  bool present = false;
+  std::string key;             // a workflow path, as --set names it: "gust.gradient_chords"
+  std::vector<double> values;  // one case each, in this order
+  std::string monitor;         // a history column: its peak |x| a case, "dn [g]"
+  std::string damping_column;  // empty: none
+  double damping_from = 0.0;   // [c/V]: the window of the damping fit starts here
+};
+
 struct Workflow {
   std::filesystem::path file;
   std::string case_name;
@@ -58,11 +71,14 @@ struct Workflow {
   OutputSettings output;
   ParamSet output_params;
   std::vector<std::filesystem::path> plugin_paths;
+  SweepSettings sweep;
+  ParamSet sweep_params;
 };
 
 ParamSchema referenceSchema();
 ParamSchema timeSchema();
 ParamSchema outputSchema();
+ParamSchema sweepSchema();
 
 // Loads the plugins the workflow can see (its plugins.paths, then the default search path)
 // into registry, then validates the whole file. Throws gustwb::Error with every diagnostic.

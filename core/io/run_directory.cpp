@@ -30,7 +30,11 @@ bool isRunOutput(const std::string& name) {
                                                               "fields",
                                                               "images",
                                                               "plots"};
-  if (name == "checkpoints" || name == kLockFile) return true;
+  if (name == "checkpoints" || name == kLockFile || name == "sweep.csv") return true;
+  // A sweep's cases: case_1 .. case_N (coupling/sweep.hpp).
+  if (name.size() > 5 && name.rfind("case_", 0) == 0 &&
+      name.find_first_not_of("0123456789", 5) == std::string::npos)
+    return true;
   if (std::find(kNames.begin(), kNames.end(), name) != kNames.end()) return true;
   for (const std::string_view table : {"history", "subiterations"}) {
     const std::string bare = std::string(table) + ".csv", prefix = std::string(table) + "_";

@@ -24,7 +24,8 @@ inline constexpr const char* kLockFile = ".gustwb.lock";
 // log, history.csv and history_<model>.csv, subiterations.csv and subiterations_<model>.csv,
 // the cfd model's convergence.csv, surface.csv,
 // spanload.csv, sections.csv, sections_measured.csv, grid_quality.txt and cruise.flow, the
-// structure's modes.csv, and the folders fields/, images/, plots/ and checkpoints/.
+// structure's modes.csv, a sweep's sweep.csv and case_<n>/ folders, and the folders fields/,
+// images/, plots/ and checkpoints/.
 bool isRunOutput(const std::string& name);
 
 // The exclusive lock of a run directory, held while the object lives.

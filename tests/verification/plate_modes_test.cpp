@@ -66,7 +66,7 @@ Planform rectangle(double chord, double span) {
 // A plate of D = 1 N m, m = 1 kg/m^2, and the rotary inertia of a solid plate of h / a = 1e-3
 // (m h^2 / 12): Kirchhoff's plate to 1e-6 in frequency.
 PlateSection thinPlate(const Eigen::Vector2d&) {
-  return {1.0, 1.0, 1e-6 / 12.0};
+  return {bendingRigidity(1.0, 0.3), 1.0, 1e-6 / 12.0};
 }
 
 // Leissa, Vibration of Plates, NASA SP-160 (1969), table 4.33 (Barton's Ritz solution, J. Appl.
@@ -81,7 +81,7 @@ TEST(PlateModes, SquareCantileverMatchesLeissa) {
   std::vector<std::vector<double>> lambda;
   for (const int n : {8, 16, 32}) {
     const PlateMesh mesh = meshPlanform(rectangle(1.0, 1.0), n, n);
-    const PlateModes modes = plateModes(mesh, 0.3, thinPlate, {}, 5);
+    const PlateModes modes = plateModes(mesh, thinPlate, {}, 5);
     lambda.push_back(modes.omega);
   }
   for (int m = 0; m < 5; ++m) {
@@ -108,7 +108,7 @@ TEST(PlateModes, SquareCantileverMatchesLeissa) {
 TEST(PlateModes, NarrowStripApproachesEulerBernoulli) {
   const double nu = 0.3, b = 0.05;
   const PlateMesh mesh = meshPlanform(rectangle(b, 1.0), 4, 80);
-  const PlateModes modes = plateModes(mesh, nu, thinPlate, {}, 2);
+  const PlateModes modes = plateModes(mesh, thinPlate, {}, 2);
   const double beam = std::sqrt((1.0 - nu * nu) * b / b);
   const double omega_1 = 1.8751 * 1.8751 * beam, omega_2 = 4.6941 * 4.6941 * beam;
   std::printf("strip: %.5f %.5f against %.5f %.5f\n", modes.omega[0], modes.omega[1], omega_1,
@@ -116,6 +116,57 @@ TEST(PlateModes, NarrowStripApproachesEulerBernoulli) {
   EXPECT_NEAR(modes.omega[0] / omega_1, 1.0, 0.01);
   EXPECT_NEAR(modes.omega[1] / omega_2, 1.0, 0.01);
   EXPECT_NEAR(modes.mass, b, 1e-12);
+}
+
+// The orthotropic stiffness: with E1 = E2, G12 = E / (2 (1 + nu)) it is the isotropic one at any
+// fibre angle (to rounding); turned by 90 deg, D11 and D22 trade places; and the energy of a
+// curvature is the same computed in the fibre axes or, turned, in the body axes.
+TEST(OrthotropicPlate, ReducesToIsotropicAndTurnsLikeATensor) {
+  const double E = 71e9, nu = 0.33, h3 = 1e-6;
+  for (const double theta : {0.0, 0.3, 1.1}) {
+    const Eigen::Matrix3d D = orthotropicRigidity(E, E, nu, E / (2 * (1 + nu)), theta, h3 / 12);
+    EXPECT_LT((D - bendingRigidity(E * h3 / (12 * (1 - nu * nu)), nu)).norm(), 1e-12 * D.norm());
+  }
+  const double E1 = 3.2e9, E2 = 0.4e9, nu12 = 0.3, G12 = 0.45e9;
+  const Eigen::Matrix3d D0 = orthotropicRigidity(E1, E2, nu12, G12, 0.0, 1.0);
+  const Eigen::Matrix3d D90 = orthotropicRigidity(E1, E2, nu12, G12, M_PI / 2, 1.0);
+  EXPECT_NEAR(D90(0, 0), D0(1, 1), 1e-6);
+  EXPECT_NEAR(D90(1, 1), D0(0, 0), 1e-6);
+  EXPECT_NEAR(D90(0, 2), 0.0, 1e-6);
+  // A curvature in the body axes and the same in the fibre axes (theta = 0.7) store one energy.
+  const double th = 0.7, c = std::cos(th), s = std::sin(th);
+  const Eigen::Matrix2d K_body{{0.3, -0.2}, {-0.2, 1.1}};  // w_xx, w_xy; w_xy, w_yy
+  Eigen::Matrix2d R;
+  R << c, -s, s, c;  // fibre axis 1 = R e_x
+  const Eigen::Matrix2d K_fibre = R.transpose() * K_body * R;
+  const Eigen::Vector3d k_body(K_body(0, 0), K_body(1, 1), 2 * K_body(0, 1));
+  const Eigen::Vector3d k_fibre(K_fibre(0, 0), K_fibre(1, 1), 2 * K_fibre(0, 1));
+  const Eigen::Matrix3d D = orthotropicRigidity(E1, E2, nu12, G12, th, 1.0);
+  EXPECT_NEAR(k_body.dot(D * k_body), k_fibre.dot(D0 * k_fibre), 1e-6 * k_fibre.dot(D0 * k_fibre));
+}
+
+// A narrow cantilever strip along y of an orthotropic plate bends as a beam of the modulus along
+// it, free to bend across (anticlastically): 1 / S_yy of the compliance, E1 with the fibres
+// along the span, E2 across; Euler-Bernoulli's first frequency within 1 % (as the isotropic
+// strip above).
+TEST(OrthotropicPlate, NarrowStripsBendWithTheModulusAlongThem) {
+  const double E1 = 3.2e9, E2 = 0.4e9, nu12 = 0.3, G12 = 0.45e9, rho = 400.0, h = 0.01;
+  const double b = 0.05, L = 1.0;
+  const PlateMesh mesh = meshPlanform(rectangle(b, L), 4, 80);
+  for (const auto& [theta, E] : {std::pair{M_PI / 2, E1}, std::pair{0.0, E2}}) {
+    const Eigen::Matrix3d D = orthotropicRigidity(E1, E2, nu12, G12, theta, h * h * h / 12);
+    const PlateModes modes = plateModes(
+        mesh,
+        [&](const Eigen::Vector2d&) {
+          return PlateSection{D, rho * h, rho * h * h * h / 12};
+        },
+        {}, 1);
+    const double EI = E * b * h * h * h / 12, m = rho * h * b;
+    const double omega_1 = 1.8751 * 1.8751 * std::sqrt(EI / (m * L * L * L * L));
+    std::printf("orthotropic strip theta %.2f: %.5f against %.5f\n", theta, modes.omega[0],
+                omega_1);
+    EXPECT_NEAR(modes.omega[0] / omega_1, 1.0, 0.01) << "theta " << theta;
+  }
 }
 
 // The plugin end to end: a solid aluminium square plate and a two-skin one, each clamped at
@@ -214,6 +265,10 @@ TEST(PlatePlugin, InconsistentKeysAreNamed) {
               ::testing::HasSubstr("thickness_ratio: missing required key"));
   EXPECT_THAT(message("law: two_skin\ndepth: uniform\ndepth_m: 0.05\n"),
               ::testing::HasSubstr("skin_thickness_m: missing required key with law: two_skin"));
+  EXPECT_THAT(message("law: solid\ndepth: uniform\ndepth_m: 0.01\ne1_pa: 3e9\n"),
+              ::testing::HasSubstr("e1_pa: is not read with material: isotropic"));
+  EXPECT_THAT(message("material: orthotropic\nlaw: solid\ndepth: uniform\ndepth_m: 0.01\n"),
+              ::testing::HasSubstr("youngs_modulus_pa: is not read with material: orthotropic"));
   EXPECT_THAT(message("law: solid\ndepth: uniform\ndepth_m: 0.01\npoint_masses: [1, 2]\n"),
               ::testing::HasSubstr("point_masses: expected triples x, y, mass; found 2 numbers"));
   std::string wing = std::string(kSquare) + "law: solid\ndepth: uniform\ndepth_m: 0.01\n";

@@ -1,5 +1,7 @@
 #include "dkt_element.hpp"
 
+#include <cmath>
+
 namespace gustwb::plate {
 namespace {
 
@@ -82,6 +84,22 @@ Eigen::Matrix3d bendingRigidity(double D0, double nu) {
   Eigen::Matrix3d D;
   D << 1.0, nu, 0.0, nu, 1.0, 0.0, 0.0, 0.0, 0.5 * (1.0 - nu);
   return D0 * D;
+}
+
+Eigen::Matrix3d orthotropicRigidity(double E1, double E2, double nu12, double G12, double theta,
+                                    double factor) {
+  const double nu21 = nu12 * E2 / E1, d = 1.0 - nu12 * nu21;
+  const double Q11 = E1 / d, Q22 = E2 / d, Q12 = nu12 * E2 / d, Q66 = G12;
+  const double c = std::cos(theta), s = std::sin(theta);
+  const double c2 = c * c, s2 = s * s, c4 = c2 * c2, s4 = s2 * s2, sc = s * c;
+  Eigen::Matrix3d Q;
+  Q(0, 0) = Q11 * c4 + 2.0 * (Q12 + 2.0 * Q66) * s2 * c2 + Q22 * s4;
+  Q(1, 1) = Q11 * s4 + 2.0 * (Q12 + 2.0 * Q66) * s2 * c2 + Q22 * c4;
+  Q(0, 1) = Q(1, 0) = (Q11 + Q22 - 4.0 * Q66) * s2 * c2 + Q12 * (s4 + c4);
+  Q(2, 2) = (Q11 + Q22 - 2.0 * Q12 - 2.0 * Q66) * s2 * c2 + Q66 * (s4 + c4);
+  Q(0, 2) = Q(2, 0) = (Q11 - Q12 - 2.0 * Q66) * sc * c2 + (Q12 - Q22 + 2.0 * Q66) * sc * s2;
+  Q(1, 2) = Q(2, 1) = (Q11 - Q12 - 2.0 * Q66) * sc * s2 + (Q12 - Q22 + 2.0 * Q66) * sc * c2;
+  return factor * Q;
 }
 
 RotationMatrix rotationMatrix(const Triangle& t, const Eigen::Vector3d& L) {

@@ -35,6 +35,14 @@ Eigen::Vector3d areaCoordinates(const Triangle& t, const Eigen::Vector2d& p);
 // D = D0 [[1, nu, 0], [nu, 1, 0], [0, 0, (1 - nu) / 2]], D0 [N m].
 Eigen::Matrix3d bendingRigidity(double D0, double nu);
 
+// A specially orthotropic material turned in the plane: moduli E1 (along the fibres) and E2,
+// Poisson's ratio nu12 (nu21 = nu12 E2 / E1), shear modulus G12, the fibres at angle theta from
+// the body x axis towards +y [rad]; the plane-stress stiffness Q of laminate theory (Jones,
+// Mechanics of Composite Materials, Eqs. 2.84 and 2.93) turned into the body axes, Q-bar, for
+// the engineering twist 2 w_xy, times the section's factor (h^3 / 12 for a solid plate) [N m].
+Eigen::Matrix3d orthotropicRigidity(double E1, double E2, double nu12, double G12, double theta,
+                                    double factor);
+
 // beta(L) = R(L) q: the element's rotation field at area coordinates L.
 RotationMatrix rotationMatrix(const Triangle& t, const Eigen::Vector3d& L);
 // kappa(L) = B(L) q.

@@ -5,9 +5,11 @@
 // q] with the rotations (dw/dy, -dw/dx, 0) [rad per unit q]; q is dimensionless and the shapes
 // are mass-normalised (M_i = 1 kg m^2).
 //
-// Sections: `law: solid` (a plate of depth h: D = E h^3 / (12 (1 - nu^2)), m = f rho h,
-// rotary inertia f rho h^3 / 12) or `law: two_skin` (two skins of thickness t_s at +-h/2:
-// D = E t_s h^2 / (2 (1 - nu^2)), m = 2 f rho t_s, rotary inertia f rho t_s h^2 / 2), f the
+// Sections: `law: solid` (a plate of depth h: D = Q h^3 / 12, m = f rho h, rotary inertia
+// f rho h^3 / 12) or `law: two_skin` (two skins of thickness t_s at +-h/2: D = Q t_s h^2 / 2,
+// m = 2 f rho t_s, rotary inertia f rho t_s h^2 / 2), Q the material's plane-stress stiffness
+// (isotropic: E / (1 - nu^2) [[1, nu, 0], [nu, 1, 0], [0, 0, (1 - nu) / 2]]; orthotropic:
+// laminate theory's, turned into the body axes, dkt_element.hpp), f the
 // mass factor for what the skins do not carry (ribs, spars, systems); the depth uniform or
 // parabolic, h = 4 (t/c) c xi (1 - xi), xi the chordwise fraction.
 //
@@ -27,6 +29,7 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <span>
 #include <sstream>
 
 #include "gustwb/error.hpp"
@@ -66,8 +69,38 @@ class Plate final : public gustwb::StructuralModel {
         .oneOf({"solid", "two_skin"})
         .required()
         .doc("Section law: a solid plate of the depth, or two skins at +-depth/2");
-    s.real("youngs_modulus_pa").unit("Pa").required().above(0.0).doc("Young's modulus E");
-    s.real("poisson_ratio").unit("-").required().atLeast(0.0).below(0.5).doc("Poisson's ratio nu");
+    s.choice("material")
+        .oneOf({"isotropic", "orthotropic"})
+        .byDefault("isotropic")
+        .doc(
+            "isotropic (youngs_modulus_pa, poisson_ratio) or orthotropic (e1_pa, e2_pa, g12_pa, "
+            "nu12, fibre_angle_deg: laminate theory's plane-stress stiffness turned into the body "
+            "axes)");
+    s.real("youngs_modulus_pa")
+        .unit("Pa")
+        .optional()
+        .above(0.0)
+        .doc("material isotropic: Young's modulus E");
+    s.real("poisson_ratio")
+        .unit("-")
+        .optional()
+        .atLeast(0.0)
+        .below(0.5)
+        .doc("material isotropic: Poisson's ratio nu");
+    s.real("e1_pa").unit("Pa").optional().above(0.0).doc(
+        "material orthotropic: Young's modulus along the fibres");
+    s.real("e2_pa").unit("Pa").optional().above(0.0).doc(
+        "material orthotropic: Young's modulus across the fibres");
+    s.real("g12_pa").unit("Pa").optional().above(0.0).doc(
+        "material orthotropic: in-plane shear modulus");
+    s.real("nu12").unit("-").optional().atLeast(0.0).below(1.0).doc(
+        "material orthotropic: Poisson's ratio nu12 (nu21 = nu12 E2 / E1)");
+    s.real("fibre_angle_deg")
+        .unit("deg")
+        .optional()
+        .atLeast(-90.0)
+        .atMost(90.0)
+        .doc("material orthotropic: the fibres' angle from the body x axis towards +y");
     s.real("density_kg_m3").unit("kg/m^3").required().above(0.0).doc("Material density rho");
     s.real("mass_factor")
         .unit("-")
@@ -134,8 +167,7 @@ class Plate final : public gustwb::StructuralModel {
         masses.push_back({Eigen::Vector2d(v[k], v[k + 1]), v[k + 2]});
       }
     }
-    modes_ =
-        plate::plateModes(mesh_, p.real("poisson_ratio"), law, masses, int(p.integer("modes")));
+    modes_ = plate::plateModes(mesh_, law, masses, int(p.integer("modes")));
     fitSpline();
     std::ostringstream hz;
     for (const double omega : modes_.omega) hz << ' ' << omega / (2.0 * std::numbers::pi);
@@ -206,8 +238,32 @@ class Plate final : public gustwb::StructuralModel {
     return wing.outboardOf(root);
   }
 
+  // The material's plane-stress stiffness in the body axes [Pa]: isotropic (E, nu), or
+  // orthotropic (E1, E2, G12, nu12, the fibres at an angle from x towards +y).
+  static Eigen::Matrix3d stiffness(const gustwb::ParamSet& p) {
+    const auto need = [&](const char* key) {
+      if (!p.has(key)) p.fail(key, "missing required key with material: " + p.string("material"));
+      return p.real(key);
+    };
+    const char* isotropic[] = {"youngs_modulus_pa", "poisson_ratio"};
+    const char* orthotropic[] = {"e1_pa", "e2_pa", "g12_pa", "nu12", "fibre_angle_deg"};
+    const bool iso = p.string("material") == "isotropic";
+    for (const char* key :
+         iso ? std::span<const char* const>(orthotropic) : std::span<const char* const>(isotropic))
+      if (p.has(key)) p.fail(key, "is not read with material: " + p.string("material"));
+    if (iso) {
+      const double E = need("youngs_modulus_pa"), nu = need("poisson_ratio");
+      return plate::bendingRigidity(E / (1.0 - nu * nu), nu);
+    }
+    const double E1 = need("e1_pa"), E2 = need("e2_pa"), nu12 = need("nu12");
+    if (!(nu12 * nu12 * E2 / E1 < 1.0))
+      p.fail("nu12", "nu12^2 E2 / E1 must be < 1 (a positive-definite material)");
+    return plate::orthotropicRigidity(E1, E2, nu12, need("g12_pa"),
+                                      need("fibre_angle_deg") * std::numbers::pi / 180.0, 1.0);
+  }
+
   plate::SectionLaw sectionLaw(const gustwb::ParamSet& p) const {
-    const double E = p.real("youngs_modulus_pa"), nu = p.real("poisson_ratio");
+    const Eigen::Matrix3d Q = stiffness(p);  // plane stress, body axes [Pa]
     const double rho = p.real("density_kg_m3") * p.real("mass_factor");
     const bool parabolic = p.string("depth") == "parabolic";
     double h0 = 0.0;
@@ -229,19 +285,17 @@ class Plate final : public gustwb::StructuralModel {
       const double xi = std::clamp((x.x() - s.x_le) / s.chord, 0.0, 1.0);
       return 4.0 * s.thickness * s.chord * xi * (1.0 - xi);
     };
-    const double bending = E / (1.0 - nu * nu);
     if (p.string("law") == "solid")
       return [=](const Eigen::Vector2d& x) {
         const double h = depth(x);
-        return plate::PlateSection{bending * h * h * h / 12.0, rho * h, rho * h * h * h / 12.0};
+        return plate::PlateSection{Q * (h * h * h / 12.0), rho * h, rho * h * h * h / 12.0};
       };
     if (!p.has("skin_thickness_m"))
       p.fail("skin_thickness_m", "missing required key with law: two_skin");
     const double ts = p.real("skin_thickness_m");
     return [=](const Eigen::Vector2d& x) {
       const double h = depth(x);
-      return plate::PlateSection{bending * ts * h * h / 2.0, 2.0 * rho * ts,
-                                 rho * ts * h * h / 2.0};
+      return plate::PlateSection{Q * (ts * h * h / 2.0), 2.0 * rho * ts, rho * ts * h * h / 2.0};
     };
   }
 

@@ -15,7 +15,7 @@
 
 namespace gustwb::plate {
 
-PlateModes plateModes(const PlateMesh& mesh, double nu, const SectionLaw& section,
+PlateModes plateModes(const PlateMesh& mesh, const SectionLaw& section,
                       std::span<const PointMass> point_masses, int n_modes) {
   const int n_nodes = int(mesh.nodes.size());
   const int clamped = mesh.chordwise + 1;  // the root row: nodes 0 .. chordwise
@@ -33,8 +33,8 @@ PlateModes plateModes(const PlateMesh& mesh, double nu, const SectionLaw& sectio
   PlateModes out;
   for (std::size_t e = 0; e < mesh.triangles.size(); ++e) {
     const Triangle t = mesh.triangle(e);
-    const ElementMatrix K = stiffness(
-        t, [&](const Eigen::Vector2d& p) { return bendingRigidity(section(p).rigidity, nu); });
+    const ElementMatrix K =
+        stiffness(t, [&](const Eigen::Vector2d& p) { return section(p).bending; });
     // Lumped mass: integral of m and j by the edge-midpoint rule, a third to each corner.
     const double A = area(t);
     double mass = 0.0, rotary = 0.0;

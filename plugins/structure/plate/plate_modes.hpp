@@ -18,11 +18,13 @@
 
 namespace gustwb::plate {
 
-// The plate's section at a point: bending rigidity D [N m], mass per area m [kg/m^2] and rotary
-// inertia per area j [kg] (= integral of rho z^2 dz; it keeps M positive definite on the slopes,
-// and is what Mindlin's theory adds to Kirchhoff's: a change of order (h / L)^2).
+// The plate's section at a point: the bending stiffness D [N m], moments (M_x, M_y, M_xy) = D
+// (w_xx, w_yy, 2 w_xy) in the body axes (bendingRigidity() for an isotropic plate,
+// orthotropicRigidity() for fibres at an angle), mass per area m [kg/m^2] and rotary inertia
+// per area j [kg] (= integral of rho z^2 dz; it keeps M positive definite on the slopes, and is
+// what Mindlin's theory adds to Kirchhoff's: a change of order (h / L)^2).
 struct PlateSection {
-  double rigidity = 0.0;
+  Eigen::Matrix3d bending = Eigen::Matrix3d::Zero();
   double mass = 0.0;
   double rotary_inertia = 0.0;
 };
@@ -42,7 +44,7 @@ struct PlateModes {
 
 // Throws gustwb::Error when the plate has fewer freedoms than the modes asked for or the
 // eigensolver does not converge.
-PlateModes plateModes(const PlateMesh& mesh, double nu, const SectionLaw& section,
+PlateModes plateModes(const PlateMesh& mesh, const SectionLaw& section,
                       std::span<const PointMass> point_masses, int n_modes);
 
 }  // namespace gustwb::plate

@@ -1,0 +1,146 @@
+// gustwb run FILE of a workflow with a sweep section: the case once a value of sweep.key, each
+// into RUN_DIR/case_<n>/ (a whole run directory: its log, history, checkpoints, plots), then
+// RUN_DIR/sweep.csv (rewritten after every case, so that what is done is never lost), the
+// sweep's plots and, with a damping column, where the damping crosses zero. Every case's
+// workflow is checked before the first runs. `--resume RUN_DIR` continues a stopped sweep: the
+// cases in sweep.csv are done, the next one resumes from its checkpoint (or starts), the rest
+// run.
+#include <fstream>
+#include <iterator>
+
+#include <fmt/format.h>
+
+#include "app/commands.hpp"
+#include "app/run_log.hpp"
+#include "case/resume_compatibility.hpp"
+#include "coupling/sweep.hpp"
+#include "gustwb/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/run_directory.hpp"
+#include "render/run_renderer.hpp"
+
+namespace gustwb::app {
+
+namespace {
+
+std::string overrideOf(const SweepSettings& sweep, double value) {
+  return fmt::format("{}={:.17g}", sweep.key, value);
+}
+
+// Cases already done by a stopped sweep: the rows of its sweep.csv.
+std::size_t casesDone(const std::filesystem::path& table) {
+  std::ifstream in(table);
+  std::size_t lines = 0;
+  for (std::string line; std::getline(in, line);) lines += line.empty() ? 0 : 1;
+  return lines > 0 ? lines - 1 : 0;
+}
+
+}  // namespace
+
+int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& registry) {
+  const SweepSettings& sweep = wf.sweep;
+  RunLog run_log;
+  const auto& log = run_log.log;
+  // Every case checked first: a value the key cannot take stops the sweep before it starts.
+  for (std::size_t k = 0; k < sweep.values.size(); ++k) {
+    std::vector<std::string> overrides = options.overrides;
+    overrides.push_back(overrideOf(sweep, sweep.values[k]));
+    try {
+      loadWorkflow(options.workflow, registry, overrides);
+    } catch (const Error& e) {
+      std::vector<std::string> said;
+      for (const auto& d : e.diagnostics())
+        said.push_back(fmt::format("sweep case {} of {} ({}): {}", k + 1, sweep.values.size(),
+                                   overrideOf(sweep, sweep.values[k]), d));
+      throw Error(said);
+    }
+  }
+  const std::string resolved = resolvedYaml(wf);
+  std::filesystem::path dir;
+  RunDirectoryLock lock;
+  std::size_t done = 0;
+  if (options.resume) {
+    if (options.force || options.output)
+      throw Error(
+          "--resume continues a sweep in its own directory: give it without --output "
+          "and --force");
+    dir = std::filesystem::absolute(*options.resume);
+    std::ifstream stored_file(dir / kResolvedWorkflowFile);
+    if (!stored_file)
+      throw Error(fmt::format("--resume {}: not a gustwb run directory (it has no {})",
+                              dir.string(), kResolvedWorkflowFile));
+    const std::string stored((std::istreambuf_iterator<char>(stored_file)),
+                             std::istreambuf_iterator<char>());
+    const auto differ = pastDifferences(stored, resolved);
+    if (!differ.empty())
+      throw Error(fmt::format("--resume {}: the workflow differs from the sweep's in: {}",
+                              dir.string(), fmt::join(differ, "; ")));
+    lock = RunDirectoryLock(dir);
+    done = casesDone(dir / "sweep.csv");
+  } else {
+    const std::filesystem::path planned = std::filesystem::absolute(
+        options.output.value_or(std::filesystem::path("runs") / wf.case_name));
+    PreparedRunDirectory prepared = prepareRunDirectory(planned, options.force);
+    dir = prepared.path;
+    lock = std::move(prepared.lock);
+    io::writeFileAtomically(dir / kResolvedWorkflowFile, resolved, "the resolved workflow");
+  }
+  run_log.addFile(dir / kLogFile, !options.resume);
+  log->info("sweep of '{}' over {} values: {}", sweep.key, sweep.values.size(),
+            fmt::join(sweep.values, ", "));
+  std::vector<SweepRow> rows;
+  for (std::size_t k = 0; k < sweep.values.size(); ++k) {
+    const double value = sweep.values[k];
+    const std::filesystem::path case_dir = dir / sweepCaseName(k, sweep.values.size());
+    if (k >= done) {
+      log->info("sweep case {} of {}: {} = {:.9g}, into {}", k + 1, sweep.values.size(), sweep.key,
+                value, case_dir.string());
+      RunOptions one;
+      one.workflow = options.workflow;
+      one.overrides = options.overrides;
+      one.overrides.push_back(overrideOf(sweep, value));
+      one.sweep_case = true;
+      if (k == done && options.resume && std::filesystem::exists(case_dir / kResolvedWorkflowFile))
+        one.resume = case_dir;
+      else {
+        one.output = case_dir;
+        one.force = true;
+      }
+      if (const int status = run(one); status != kExitOk) {
+        log->error(
+            "the sweep stopped in case {} ({} = {:.9g}, exit {}); cases 1 to {} are in {}; "
+            "`gustwb run {} --resume {}` continues it",
+            k + 1, sweep.key, value, status, k, (dir / "sweep.csv").string(),
+            options.workflow.string(), dir.string());
+        return status;
+      }
+    }
+    rows.push_back(summarizeSweepCase(sweep, value, case_dir));
+    if (k >= done)
+      io::writeFileAtomically(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
+  }
+  io::writeFileAtomically(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
+  std::size_t critical = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (rows[k].peak > rows[critical].peak) critical = k;
+  log->info("sweep done: the largest peak |{}| = {:.6g} at {} = {:.9g} (case {}); wrote {}",
+            sweep.monitor, rows[critical].peak, sweep.key, rows[critical].value, critical + 1,
+            (dir / "sweep.csv").string());
+  if (!sweep.damping_column.empty()) {
+    if (const auto zero = zeroDampingCrossing(rows))
+      log->info(
+          "the damping of '{}' crosses zero at {} = {:.6g} (between cases {} and {}), "
+          "frequency {:.6g} Hz",
+          sweep.damping_column, sweep.key, zero->value, zero->before + 1, zero->before + 2,
+          zero->frequency_hz);
+    else
+      log->info("the damping of '{}' does not go from positive to negative between cases",
+                sweep.damping_column);
+  }
+  render::RunRenderer renderer(wf, dir, log, std::nullopt);
+  renderer.drawSweep(sweep, rows);
+  renderer.report();
+  return kExitOk;
+}
+
+}  // namespace gustwb::app

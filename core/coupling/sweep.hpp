@@ -1,0 +1,45 @@
+// What a sweep reports (case/workflow.hpp's SweepSettings): per case, the peak of the monitored
+// history column and, with a damping column, the frequency and damping ratio of its least
+// damped oscillating mode (the matrix pencil of the column after damping_from_chords; modes of
+// less than 1e-3 of the largest amplitude are the fit's noise and are passed over); over the
+// cases, where that damping changes sign from stable to unstable (flutter), by linear
+// interpolation between the two cases around it.
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "case/workflow.hpp"
+
+namespace gustwb {
+
+struct SweepRow {
+  double value = 0.0;        // the swept key's value
+  double peak = 0.0;         // max |monitor| over the history
+  double peak_signed = 0.0;  // the monitor there
+  double peak_time = 0.0;    // [c/V]
+  bool has_damping = false;
+  double frequency_hz = 0.0, reduced_frequency = 0.0, damping = 0.0, residual = 0.0;
+};
+
+// The run directory of case k (0-based) of n: case_1 .. case_n, zero-padded to n's digits.
+std::string sweepCaseName(std::size_t k, std::size_t n);
+
+// Throws gustwb::Error naming the case's history for a missing column.
+SweepRow summarizeSweepCase(const SweepSettings& sweep, double value,
+                            const std::filesystem::path& case_dir);
+
+struct DampingCrossing {
+  double value = 0.0;         // the swept key where the damping is zero
+  double frequency_hz = 0.0;  // the mode's frequency there
+  std::size_t before = 0;     // the last stable case (0-based)
+};
+std::optional<DampingCrossing> zeroDampingCrossing(const std::vector<SweepRow>& rows);
+
+// sweep.csv: a row a case, the header naming the key and the columns.
+std::string sweepTable(const SweepSettings& sweep, const std::vector<SweepRow>& rows);
+
+}  // namespace gustwb

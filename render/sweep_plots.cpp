@@ -1,0 +1,46 @@
+#include "render/sweep_plots.hpp"
+
+#include "render/line_plot.hpp"
+
+namespace gustwb::render {
+
+std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
+                                                   const std::vector<SweepRow>& rows,
+                                                   const std::string& case_name,
+                                                   const std::filesystem::path& folder) {
+  std::vector<std::filesystem::path> written;
+  std::filesystem::create_directories(folder);
+  const auto plot = [&](const std::string& file, const std::string& y_label, auto value,
+                        bool damping_only) {
+    Series s;  // unnamed: no legend, the y axis names it
+    s.colour = seriesColour(0);
+    for (const SweepRow& r : rows)
+      if (!damping_only || r.has_damping) {
+        s.x.push_back(r.value);
+        s.y.push_back(value(r));
+      }
+    if (s.x.empty()) return;
+    LinePlot p;
+    p.title = case_name + ": sweep of " + sweep.key;
+    p.x_label = sweep.key;
+    p.y_label = y_label;
+    p.series.push_back(s);
+    const auto png = folder / file;
+    writeLinePlot(p, png);
+    written.push_back(png);
+  };
+  plot(
+      "sweep_peak.png", "peak |" + sweep.monitor + "|", [](const SweepRow& r) { return r.peak; },
+      false);
+  if (!sweep.damping_column.empty()) {
+    plot(
+        "sweep_damping.png", "damping ratio of " + sweep.damping_column + " [-]",
+        [](const SweepRow& r) { return r.damping; }, true);
+    plot(
+        "sweep_frequency.png", "frequency of " + sweep.damping_column + " [Hz]",
+        [](const SweepRow& r) { return r.frequency_hz; }, true);
+  }
+  return written;
+}
+
+}  // namespace gustwb::render

@@ -1,0 +1,94 @@
+// A sweep's summary of its cases: the peak of the monitored column, the least damped mode of
+// the damping column (the matrix pencil after damping_from), where that damping changes sign
+// (interpolated linearly between the cases), and the table written from it.
+#include <cmath>
+#include <fstream>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "coupling/sweep.hpp"
+#include "gustwb/error.hpp"
+#include "support/test_support.hpp"
+
+namespace gustwb {
+namespace {
+
+// A case's history: dn a pulse of height `peak` at t = 5 c/V; q2 from t = 10 c/V a cosine of
+// 3 Hz (c/V = 0.01 s) at damping ratio zeta, with a faster, better damped one beside it.
+void writeCase(const std::filesystem::path& dir, double peak, double zeta) {
+  std::filesystem::create_directories(dir);
+  std::ofstream out(dir / "history.csv");
+  out.precision(17);
+  out << "step,t [c/V],t [s],dn [g],q2 [-]\n";
+  const double w = 2 * M_PI * 3.0, w2 = 2 * M_PI * 11.0;
+  for (int k = 0; k <= 3000; ++k) {
+    const double t = 0.1 * k, ts = 0.01 * t;  // [c/V], [s]
+    const double dn = peak * std::exp(-std::pow(t - 5.0, 2));
+    const double s = ts - 0.1;
+    const double q = t < 10.0
+                         ? 0.0
+                         : std::exp(-zeta * w * s / std::sqrt(1 - zeta * zeta)) * std::cos(w * s) +
+                               0.3 * std::exp(-0.2 * w2 * s) * std::cos(w2 * s + 1.0);
+    out << k << ',' << t << ',' << ts << ',' << dn << ',' << q << '\n';
+  }
+}
+
+TEST(Sweep, SummarisesPeaksAndFindsWhereTheDampingCrossesZero) {
+  test::TempDir tmp;
+  SweepSettings sweep;
+  sweep.present = true;
+  sweep.key = "reference.altitude_m";
+  sweep.values = {1000, 2000, 3000};
+  sweep.monitor = "dn [g]";
+  sweep.damping_column = "q2 [-]";
+  sweep.damping_from = 10.0;
+  const double zetas[3] = {0.03, 0.01, -0.01};
+  std::vector<SweepRow> rows;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto dir = tmp.path() / sweepCaseName(k, 3);
+    writeCase(dir, -1.5 + 0.5 * double(k), zetas[k]);
+    rows.push_back(summarizeSweepCase(sweep, sweep.values[k], dir));
+  }
+  EXPECT_EQ(sweepCaseName(0, 3), "case_1");
+  EXPECT_EQ(sweepCaseName(9, 12), "case_10");
+  EXPECT_EQ(sweepCaseName(0, 12), "case_01");
+  EXPECT_NEAR(rows[0].peak, 1.5, 1e-12);  // |x| at its largest, the sign kept beside
+  EXPECT_NEAR(rows[0].peak_signed, -1.5, 1e-12);
+  EXPECT_NEAR(rows[0].peak_time, 5.0, 1e-12);
+  for (std::size_t k = 0; k < 3; ++k) {
+    ASSERT_TRUE(rows[k].has_damping);
+    EXPECT_NEAR(rows[k].frequency_hz, 3.0, 1e-6) << k;  // the least damped of the two modes
+    EXPECT_NEAR(rows[k].damping, zetas[k], 1e-6) << k;
+    EXPECT_NEAR(rows[k].reduced_frequency, 0.03, 1e-8) << k;  // f c / V, c/V = 0.01 s
+  }
+  const auto zero = zeroDampingCrossing(rows);
+  ASSERT_TRUE(zero.has_value());
+  EXPECT_NEAR(zero->value, 2500.0, 1e-3);  // linear between 0.01 at 2000 and -0.01 at 3000
+  EXPECT_EQ(zero->before, 1u);
+  const std::string table = sweepTable(sweep, rows);
+  EXPECT_THAT(table, ::testing::StartsWith(
+                         "case,reference.altitude_m,peak |dn [g]|,dn [g] at peak,t at peak [c/V],"
+                         "frequency of q2 [-] [Hz],f c/V,damping ratio,fit residual\n"
+                         "case_1,1000,1.5,-1.5,5,3,0.03,0.03"));
+  // No crossing when every case is stable.
+  rows.pop_back();
+  EXPECT_FALSE(zeroDampingCrossing(rows).has_value());
+}
+
+TEST(Sweep, AMissingColumnIsNamedWithItsFile) {
+  test::TempDir tmp;
+  writeCase(tmp.path(), 1.0, 0.02);
+  SweepSettings sweep;
+  sweep.key = "gust.gradient_chords";
+  sweep.monitor = "dn";
+  try {
+    summarizeSweepCase(sweep, 1.0, tmp.path());
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("history.csv: no column 'dn'"));
+  }
+}
+
+}  // namespace
+}  // namespace gustwb
