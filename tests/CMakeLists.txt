@@ -332,6 +332,12 @@ add_test(NAME coupled.sweep_pitch_damping
 set_tests_properties(coupled.sweep_pitch_damping PROPERTIES
   PASS_REGULAR_EXPRESSION "the damping of 'theta [[]deg[]]' crosses zero at aerodynamics[.]cm_q_per_rad = 3[.]0(8[5-9]|9[0-4])[0-9]* [(]between cases 3 and 4[)]"
   FAIL_REGULAR_EXPRESSION "error")
+add_test(NAME restart.sweep_stop_and_resume
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/restart/sweep_stop_and_resume.sh $<TARGET_FILE:gustwb>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupled/sweep_pitch_damping.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_stop_and_resume)
+set_tests_properties(restart.sweep_stop_and_resume PROPERTIES
+  PASS_REGULAR_EXPRESSION "stopped in case 2 and resumed")
 # A sweep over a key the case does not have is refused before any case runs, naming the case.
 add_test(NAME cli.sweep_of_an_unknown_key_is_refused
          COMMAND ${CMAKE_COMMAND} -DGUSTWB=$<TARGET_FILE:gustwb>
