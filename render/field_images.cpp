@@ -254,13 +254,8 @@ ColourScale writeDeformationImage(const FieldSnapshot& snapshot, const ImageSett
   scene.addCaption(caption(snapshot.info) +
                    fmt::format("; displacement x {:g}, undeformed in grey", k));
   // The view holds the undeformed wall and the displaced one.
-  double b0[6], b1[6], bounds[6];
-  base->GetBounds(b0);
-  shown->GetBounds(b1);
-  for (int n = 0; n < 6; n += 2) {
-    bounds[n] = std::min(b0[n], b1[n]);
-    bounds[n + 1] = std::max(b0[n + 1], b1[n + 1]);
-  }
+  double bounds[6];
+  unionBounds(base, shown, bounds);
   if (section) {
     // Wide enough for the section wherever it went, as wide as the chord at least.
     const double span = std::max(bounds[1] - bounds[0], bounds[5] - bounds[4]);

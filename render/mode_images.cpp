@@ -116,13 +116,8 @@ std::vector<std::filesystem::path> writeModeImages(const AircraftGeometry& geome
     scene.addCaption(
         fmt::format("{}: q{} {}, f = {:.4g} Hz (f c/V = {:.4g}), zeta = {:.3g}; x {:.3g}",
                     case_name, i + 1, mode.name, hz, hz * reference.timeScale(), mode.zeta, scale));
-    double b0[6], b1[6], bounds[6];
-    base->GetBounds(b0);
-    shown->GetBounds(b1);
-    for (int n = 0; n < 6; n += 2) {
-      bounds[n] = std::min(b0[n], b1[n]);
-      bounds[n + 1] = std::max(b0[n + 1], b1[n + 1]);
-    }
+    double bounds[6];
+    unionBounds(base, shown, bounds);
     placeCamera(scene.renderer, bounds, false, settings.camera, 0.6);
     scene.window->Render();
     const auto png = folder / fmt::format("mode_{}_{}.png", i + 1, mode.name);

@@ -1,9 +1,9 @@
 // One image a structural mode, the paper's Fig. 2: the wing's upper surface displaced by the
 // mode's shape (as the structural model samples it, so what the flow grid will be given),
-// magnified so that its largest displacement is a tenth of the semispan (the caption's "x k"), coloured by the
-// vertical displacement over its peak (w / |w|max, -1 to 1: the nodal lines are where the
-// colour crosses the middle), over the undeformed wing in grey. The caption gives the case,
-// the mode, its frequency in Hz and as the reduced frequency f c / V, and its damping ratio.
+// magnified so that its largest displacement is a tenth of the semispan (the caption's "x k"),
+// coloured by the vertical displacement over its peak (w / |w|max, -1 to 1: the nodal lines are
+// where the colour crosses the middle), over the undeformed wing in grey. The caption gives the
+// case, the mode, its frequency in Hz and as the reduced frequency f c / V, and its damping ratio.
 //
 //   images/mode_<i>_<name>.png, i the generalized coordinate's number (q_i)
 #pragma once

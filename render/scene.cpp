@@ -63,6 +63,16 @@ void Scene::addColourBar(vtkLookupTable* lut, const std::string& title) {
   renderer->AddActor2D(bar);
 }
 
+void unionBounds(vtkDataSet* a, vtkDataSet* b, double bounds[6]) {
+  double b0[6], b1[6];
+  a->GetBounds(b0);
+  b->GetBounds(b1);
+  for (int n = 0; n < 6; n += 2) {
+    bounds[n] = std::min(b0[n], b1[n]);
+    bounds[n + 1] = std::max(b0[n + 1], b1[n + 1]);
+  }
+}
+
 // The camera: a section from its side (looking along +y, x to the right, z up); a 3D body from
 // a preset direction. Both from the undeformed wall's bounds, so every frame has the same view.
 void placeCamera(vtkRenderer* renderer, const double bounds[6], bool section_2d,

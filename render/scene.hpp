@@ -8,6 +8,7 @@
 #include <array>
 #include <string>
 
+#include <vtkDataSet.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
 #include <vtkRenderWindow.h>
@@ -33,6 +34,10 @@ struct Scene {
   void addCaption(const std::string& text);
   void addColourBar(vtkLookupTable* lut, const std::string& title);
 };
+
+// The bounds (xmin, xmax, ymin, ymax, zmin, zmax) that hold both datasets: a view of the
+// undeformed and the displaced surface at once.
+void unionBounds(vtkDataSet* a, vtkDataSet* b, double bounds[6]);
 
 // The camera from bounds [m or c] (xmin, xmax, ymin, ymax, zmin, zmax): parallel projection,
 // the picture zoom_chords of the bounds' size high and a little left of the middle, clear of

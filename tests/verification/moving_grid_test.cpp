@@ -13,22 +13,14 @@
 #include "mesh/mesh_motion.hpp"
 #include "mesh/naca_c_grid.hpp"
 #include "mesh/swept_volume.hpp"
+#include "support/free_stream_deviation.hpp"
 #include "support/test_support.hpp"
 
 namespace gustwb::flow {
 namespace {
 
 double worstDeviation(const FlowSolver& solver) {
-  const Freestream& f = solver.freestream();
-  const double ref[5] = {f.rho, f.u, f.v, f.w, f.p};
-  double worst = 0.0;
-  for (const FlowBlock& b : solver.blocks())
-    for (long k = 0; k < b.cells[2]; ++k)
-      for (long j = 0; j < b.cells[1]; ++j)
-        for (long i = 0; i < b.cells[0]; ++i)
-          for (int v = 0; v < kVars; ++v)
-            worst = std::max(worst, std::abs(b.W.v[v][std::size_t(b.index(i, j, k))] - ref[v]));
-  return worst;
+  return test::worstFreeStreamDeviation(solver);
 }
 
 // A coarse C-grid about a NACA 0012 with the free stream on every face (the wake cut is an

@@ -17,6 +17,7 @@
 #include "mesh/mesh_motion.hpp"
 #include "mesh/metrics.hpp"
 #include "mesh/wing_c_h_grid.hpp"
+#include "support/free_stream_deviation.hpp"
 #include "support/plate_wing_case.hpp"
 #include "support/test_support.hpp"
 
@@ -78,8 +79,6 @@ TEST(PlateDeformation, UniformFlowStaysUniformOnABendingTwistingWingGrid) {
   solver.initializeFreestream();
   UnsteadyFlow unsteady(solver, 1);
   const double dt = 0.2, omega = 1.0;
-  const Freestream& f = solver.freestream();
-  const double ref[5] = {f.rho, f.u, f.v, f.w, f.p};
   double worst = 0.0;
   for (int n = 1; n <= 12; ++n) {
     unsteady.beginStep(dt, 0.5);
@@ -88,12 +87,7 @@ TEST(PlateDeformation, UniformFlowStaysUniformOnABendingTwistingWingGrid) {
       unsteady.subiterate();
     }
     unsteady.endStep();
-    for (const FlowBlock& b : solver.blocks())
-      for (long k = 0; k < b.cells[2]; ++k)
-        for (long j = 0; j < b.cells[1]; ++j)
-          for (long i = 0; i < b.cells[0]; ++i)
-            for (int v = 0; v < kVars; ++v)
-              worst = std::max(worst, std::abs(b.W.v[v][std::size_t(b.index(i, j, k))] - ref[v]));
+    worst = std::max(worst, test::worstFreeStreamDeviation(solver));
   }
   std::printf("worst deviation from the free stream: %.3e\n", worst);
   EXPECT_LT(worst, 1e-12);
