@@ -94,7 +94,8 @@ add_executable(verification_tests
   verification/full_viscous_terms_test.cpp
   verification/wing_3d_test.cpp
   verification/plate_modes_test.cpp
-  verification/plate_deformation_test.cpp)
+  verification/plate_deformation_test.cpp
+  verification/cs25_gust_test.cpp)
 target_link_libraries(verification_tests PRIVATE gustwb_test_support gustwb_plate_fe
                       GTest::gtest_main)
 add_dependencies(verification_tests ${plugin_targets})
@@ -325,7 +326,7 @@ add_test(NAME workflow.files.sst_quasi_steady_gust_sweep
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_gust_sweep/plots/sweep_peak.png)
 set_tests_properties(workflow.files.sst_quasi_steady_gust_sweep PROPERTIES
   DEPENDS workflow.run.sst_quasi_steady_gust_sweep
-  PASS_REGULAR_EXPRESSION "case,gust.gradient_chords,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]]\ncase_1,3.27,[0-9.]+,[-0-9.]+,[0-9.]+\n.*case_7,38.85,[0-9.]+,")
+  PASS_REGULAR_EXPRESSION "case,gust.gradient_m,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]]\ncase_1,9,[0-9.]+,[-0-9.]+,[0-9.]+\n.*case_7,107,[0-9.]+,")
 add_test(NAME coupled.sweep_pitch_damping
          COMMAND gustwb run ${CMAKE_CURRENT_SOURCE_DIR}/coupled/sweep_pitch_damping.yaml
                  --output ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_pitch_damping --force)
@@ -440,7 +441,7 @@ set_tests_properties(restart.stop_and_resume PROPERTIES
   PASS_REGULAR_EXPRESSION "history.csv, subiterations.csv and the field series identical")
 add_test(NAME cli.plugins_lists_every_plugin COMMAND gustwb plugins)
 set_tests_properties(cli.plugins_lists_every_plugin PROPERTIES
-  PASS_REGULAR_EXPRESSION "flux \\(3\\):.*hlle.*hllew.*roe.*gust \\(3\\):.*harmonic.*one_minus_cosine.*sharp_edged.*structure \\(4\\):.*modal.*plate.*rigid_plunge.*rigid_plunge_pitch")
+  PASS_REGULAR_EXPRESSION "flux \\(3\\):.*hlle.*hllew.*roe.*gust \\(4\\):.*cs25_discrete.*harmonic.*one_minus_cosine.*sharp_edged.*structure \\(4\\):.*modal.*plate.*rigid_plunge.*rigid_plunge_pitch")
 # Nested schemas are discoverable: every key of a section, and one section by name.
 add_test(NAME cli.plugins_shows_a_nested_section COMMAND gustwb plugins aerodynamics cfd grid)
 set_tests_properties(cli.plugins_shows_a_nested_section PROPERTIES

@@ -1,9 +1,11 @@
-# A gust-gradient sweep: the NAL SST experimental airplane, rigid, free in plunge and pitch, in
-# one-minus-cosine gusts of gradient H = 3.3 to 39 chords (9 to 107 m, CS-25.341(a)'s range) at
-# the paper's W0 = 15.24 m/s, quasi-steady: each case into RUN_DIR/case_<n>/, the peak load
-# factor of each in RUN_DIR/sweep.csv and plots/sweep_peak.png, the critical gradient named in
-# the log. (The design gust velocity's H^(1/6) law and the search between the values are the
-# certification-loads issue's; here the amplitude is the paper's at every H.)
+# A gust-gradient sweep as CS-25.341(a) asks for it: the NAL SST experimental airplane, rigid,
+# free in plunge and pitch, quasi-steady, in the regulation's discrete gusts (cs25_discrete: the
+# design gust velocity U_ref F_g (H / 107 m)^(1/6) at 9000 m and V_C, made true at the case's
+# density) of gradient H = 9 to 107 m: each case into RUN_DIR/case_<n>/, the peak load factor
+# of each in RUN_DIR/sweep.csv and plots/sweep_peak.png, the critical gradient named in the log.
+# The weights and Z_mo are the paper's mass (1950 kg) with an assumed MTOW 2000 kg, MZFW
+# 1900 kg and Z_mo 15000 m (F_g 0.952 at 9000 m). The search between the values is still the
+# certification-loads issue's.
 #
 #   gustwb run workflows/sst_quasi_steady_gust_sweep.yaml
 #
@@ -31,9 +33,13 @@ structure:
   iyy_kg_m2: 10632
   cg_m: [6.05266, 0, 0]
 gust:
-  plugin: one_minus_cosine
-  amplitude_m_s: 15.24
-  gradient_chords: 12.5
+  plugin: cs25_discrete
+  gradient_m: 107
+  speed: vc
+  z_mo_m: 15000
+  mtow_kg: 2000
+  mlw_kg: 1950
+  mzfw_kg: 1900
   start_chords: -2.0
 time:
   dt: 0.05
@@ -42,6 +48,6 @@ time:
 output:
   images: true
 sweep:
-  key: gust.gradient_chords
-  values: [3.27, 6, 9, 12.5, 18, 25, 38.85]
+  key: gust.gradient_m
+  values: [9, 18, 30, 45, 60, 80, 107]
   monitor: "dn [g]"

@@ -1,0 +1,1 @@
+gustwb_add_plugin(gust cs25_discrete SOURCES cs25_discrete.cpp)
