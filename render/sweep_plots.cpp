@@ -1,5 +1,7 @@
 #include "render/sweep_plots.hpp"
 
+#include <algorithm>
+
 #include "render/line_plot.hpp"
 
 namespace gustwb::render {
@@ -10,11 +12,15 @@ std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
                                                    const std::filesystem::path& folder) {
   std::vector<std::filesystem::path> written;
   std::filesystem::create_directories(folder);
+  // By value: the refinement's cases come after the scan's in the table.
+  std::vector<SweepRow> sorted = rows;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const SweepRow& a, const SweepRow& b) { return a.value < b.value; });
   const auto plot = [&](const std::string& file, const std::string& y_label, auto value,
                         bool damping_only) {
     Series s;  // unnamed: no legend, the y axis names it
     s.colour = seriesColour(0);
-    for (const SweepRow& r : rows)
+    for (const SweepRow& r : sorted)
       if (!damping_only || r.has_damping) {
         s.x.push_back(r.value);
         s.y.push_back(value(r));

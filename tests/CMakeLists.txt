@@ -320,13 +320,16 @@ set_tests_properties(coupled.wing_gust_3d_flexible.q2 PROPERTIES
 # the pitch-damping sweep finds where the short period's damping crosses zero, against the closed
 # form Cm_q = 2 CL_alpha I_yy / (m c^2) = 3.0912 (see its header: linear interpolation between
 # the cases puts it at 3.0897; 3.085-3.095 is that and the fit's error, 1e-6 in damping).
+# Its 7 scan cases and 5 golden-section ones: the critical gradient bracketed in [77.08, 81.50] m
+# about the scan's 80 m (peak dn 1.4948 g), the rows in run order.
 add_test(NAME workflow.files.sst_quasi_steady_gust_sweep
          COMMAND ${CMAKE_COMMAND} -E cat
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_gust_sweep/sweep.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_gust_sweep/gustwb.log
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_gust_sweep/plots/sweep_peak.png)
 set_tests_properties(workflow.files.sst_quasi_steady_gust_sweep PROPERTIES
   DEPENDS workflow.run.sst_quasi_steady_gust_sweep
-  PASS_REGULAR_EXPRESSION "case,gust.gradient_m,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]]\ncase_1,9,[0-9.]+,[-0-9.]+,[0-9.]+\n.*case_7,107,[0-9.]+,")
+  PASS_REGULAR_EXPRESSION "case,gust.gradient_m,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]]\ncase_01,9,[0-9.]+,[-0-9.]+,[0-9.]+\n.*case_07,107,[0-9.]+,.*case_12,81[.]50[0-9]*,.*refined: the largest peak [|]dn [[]g[]][|] = 1[.]494[0-9]* at gust[.]gradient_m = 80, bracketed in [[]77[.]08[0-9]*, 81[.]50[0-9]*[]]")
 add_test(NAME coupled.sweep_pitch_damping
          COMMAND gustwb run ${CMAKE_CURRENT_SOURCE_DIR}/coupled/sweep_pitch_damping.yaml
                  --output ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_pitch_damping --force)

@@ -4,8 +4,8 @@
 # density) of gradient H = 9 to 107 m: each case into RUN_DIR/case_<n>/, the peak load factor
 # of each in RUN_DIR/sweep.csv and plots/sweep_peak.png, the critical gradient named in the log.
 # The weights and Z_mo are the paper's mass (1950 kg) with an assumed MTOW 2000 kg, MZFW
-# 1900 kg and Z_mo 15000 m (F_g 0.952 at 9000 m). The search between the values is still the
-# certification-loads issue's.
+# 1900 kg and Z_mo 15000 m (F_g 0.952 at 9000 m). After the scan, five golden-section cases
+# bracket the critical gradient between the scan's neighbours of its largest peak.
 #
 #   gustwb run workflows/sst_quasi_steady_gust_sweep.yaml
 #
@@ -51,3 +51,4 @@ sweep:
   key: gust.gradient_m
   values: [9, 18, 30, 45, 60, 80, 107]
   monitor: "dn [g]"
+  refine_cases: 5

@@ -89,12 +89,14 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
   log->info("sweep of '{}' over {} values: {}", sweep.key, sweep.values.size(),
             fmt::join(sweep.values, ", "));
   std::vector<SweepRow> rows;
-  for (std::size_t k = 0; k < sweep.values.size(); ++k) {
-    const double value = sweep.values[k];
-    const std::filesystem::path case_dir = dir / sweepCaseName(k, sweep.values.size());
+  const std::size_t total = sweep.values.size() + std::size_t(sweep.refine_cases);
+  // Case k at value: run it (or resume it, or take it as done), then its row; a status other
+  // than kExitOk stops the sweep.
+  const auto runCase = [&](std::size_t k, double value) {
+    const std::filesystem::path case_dir = dir / sweepCaseName(k, total);
     if (k >= done) {
-      log->info("sweep case {} of {}: {} = {:.9g}, into {}", k + 1, sweep.values.size(), sweep.key,
-                value, case_dir.string());
+      log->info("sweep case {} of {}: {} = {:.9g}, into {}", k + 1, total, sweep.key, value,
+                case_dir.string());
       RunOptions one;
       one.workflow = options.workflow;
       one.overrides = options.overrides;
@@ -118,6 +120,44 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
     rows.push_back(summarizeSweepCase(sweep, value, case_dir));
     if (k >= done)
       io::writeFileAtomically(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
+    return kExitOk;
+  };
+  for (std::size_t k = 0; k < sweep.values.size(); ++k)
+    if (const int status = runCase(k, sweep.values[k]); status != kExitOk) return status;
+  if (sweep.refine_cases > 0) {
+    // The critical value found, not gridded: golden-section steps inside the bracket of the
+    // scan's largest peak and its neighbours (a < m < b, the peak at m the largest): the larger
+    // side is split 0.381966 of its length from m; the larger of the new point and m is the
+    // bracket's middle after.
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+      if (rows[i].peak > rows[k].peak) k = i;
+    if (k == 0 || k + 1 == sweep.values.size()) {
+      log->warn(
+          "the scan's largest peak is at its end ({} = {:.9g}): no bracket to refine; widen "
+          "sweep.values",
+          sweep.key, sweep.values[k]);
+    } else {
+      double a = sweep.values[k - 1], m = sweep.values[k], b = sweep.values[k + 1];
+      double peak = rows[k].peak;
+      for (long r = 0; r < sweep.refine_cases; ++r) {
+        const bool right = b - m > m - a;
+        const double x = right ? m + 0.381966 * (b - m) : m - 0.381966 * (m - a);
+        if (const int status = runCase(sweep.values.size() + std::size_t(r), x); status != kExitOk)
+          return status;
+        if (rows.back().peak > peak) {
+          (right ? a : b) = m;
+          m = x;
+          peak = rows.back().peak;
+        } else {
+          (right ? b : a) = x;
+        }
+      }
+      log->info(
+          "refined: the largest peak |{}| = {:.6g} at {} = {:.6g}, bracketed in [{:.6g}, "
+          "{:.6g}]",
+          sweep.monitor, peak, sweep.key, m, a, b);
+    }
   }
   io::writeFileAtomically(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
   std::size_t critical = 0;

@@ -127,13 +127,22 @@ ParamSchema sweepSchema() {
   s.string("damping_column")
       .optional()
       .doc(
-          "A history column whose dominant mode's frequency and damping ratio each case reports "
+          "A history column whose least damped mode's frequency and damping ratio each case reports "
           "(matrix pencil), and where the damping changes sign between cases (flutter)");
   s.real("damping_from_chords")
       .unit("c/V")
       .byDefault(0.0)
       .atLeast(0.0)
       .doc("The damping fit's window starts at this time (after the excitation)");
+  s.integer("refine_cases")
+      .unit("-")
+      .byDefault(0)
+      .atLeast(0)
+      .atMost(50)
+      .doc(
+          "Golden-section cases after the scan, inside the bracket of its largest peak and the "
+          "neighbouring values (which must then increase): the critical value found, not "
+          "gridded");
   return s;
 }
 
@@ -379,6 +388,16 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
       if (wf.sweep_params.has("damping_column"))
         wf.sweep.damping_column = wf.sweep_params.string("damping_column");
       wf.sweep.damping_from = wf.sweep_params.real("damping_from_chords");
+      wf.sweep.refine_cases = wf.sweep_params.integer("refine_cases");
+      if (wf.sweep.refine_cases > 0)
+        for (std::size_t k = 1; k < wf.sweep.values.size(); ++k)
+          if (!(wf.sweep.values[k] > wf.sweep.values[k - 1])) {
+            diagnostics.error(wf.sweep_params.where("values"), "sweep.values",
+                              "expected increasing values with refine_cases (the bracket of the "
+                              "largest peak is between neighbours), found " +
+                                  formatValue(wf.sweep.values));
+            break;
+          }
       if (wf.sweep.key.rfind("sweep", 0) == 0 || wf.sweep.key == "case")
         diagnostics.error(wf.sweep_params.where("key"), "sweep.key",
                           "expected a key of the case (reference, aerodynamics, structure, "

@@ -56,6 +56,7 @@ struct SweepSettings {
   std::string monitor;         // a history column: its peak |x| a case, "dn [g]"
   std::string damping_column;  // empty: none
   double damping_from = 0.0;   // [c/V]: the window of the damping fit starts here
+  long long refine_cases = 0;  // golden-section cases after the scan, about its largest peak
 };
 
 struct Workflow {
