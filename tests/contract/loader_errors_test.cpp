@@ -105,7 +105,8 @@ TEST(PluginLoader, UnknownNameListsTheRegisteredNamesAndTheFoldersSearched) {
   EXPECT_THAT([&] { r.find(PluginKind::Gust, "one_minus_cosin"); },
               ThrowsMessage<Error>(
                   "no gust plugin named 'one_minus_cosin'; did you mean 'one_minus_cosine'? "
-                  "Registered gust plugins: harmonic, one_minus_cosine, sharp_edged. Folders "
+                  "Registered gust plugins: cs25_discrete, harmonic, one_minus_cosine, "
+                  "sharp_edged. Folders "
                   "searched: " +
                   folder.string() +
                   ", /nonexistent/plugins (add folders with GUSTWB_PLUGIN_PATH or plugins.paths "
