@@ -22,6 +22,7 @@
 
 #include "gustwb/gust_profile.hpp"
 #include "gustwb/plugin_abi.hpp"
+#include "one_minus_cosine_profile.hpp"
 
 namespace {
 
@@ -67,8 +68,8 @@ class Cs25Discrete final : public gustwb::GustProfile {
     return s;
   }
 
-  Cs25Discrete(const gustwb::ParamSet& p, const gustwb::PluginContext& context)
-      : x_f_(p.real("start_chords")) {
+  Cs25Discrete(const gustwb::ParamSet& p, const gustwb::PluginContext& context) {
+    profile_.x_f = p.real("start_chords");
     const gustwb::ReferenceCondition& r = *context.reference;
     const double mtow = p.real("mtow_kg"), z_mo = p.real("z_mo_m");
     for (const char* key : {"mlw_kg", "mzfw_kg"})
@@ -86,34 +87,23 @@ class Cs25Discrete final : public gustwb::GustProfile {
         referenceGustVelocity(r.altitude_m) * (p.string("speed") == "vd" ? 0.5 : 1.0);
     u_eas_ = U_ref * F_g * std::pow(H / 107.0, 1.0 / 6.0);
     u_tas_ = u_eas_ * std::sqrt(kSeaLevelDensity / r.density);
-    w0_ = u_tas_ / r.velocity * (p.string("sense") == "down" ? -1.0 : 1.0);
-    h_ = H / r.chord;
+    profile_.w0 = u_tas_ / r.velocity * (p.string("sense") == "down" ? -1.0 : 1.0);
+    profile_.h = H / r.chord;
     context.log->info(
         "CS-25.341(a) gust: H = {} m ({:.4g} c), U_ref = {:.4g} m/s EAS, F_g = {:.5g} (F_gz "
         "{:.5g}, F_gm {:.5g}), U_ds = {:.5g} m/s EAS = {:.5g} m/s TAS",
-        H, h_, U_ref, F_g, F_gz, F_gm, u_eas_, u_tas_);
+        H, profile_.h, U_ref, F_g, F_gz, F_gm, u_eas_, u_tas_);
   }
 
   void velocity(const gustwb::GustQuery& query, const gustwb::GustVelocity& out) const override {
-    for (std::size_t k = 0; k < query.s.size(); ++k) {
-      const double xi = query.s[k] + x_f_;
-      const bool inside = xi >= 0.0 && xi <= 2.0 * h_;
-      out.u[k] = 0.0;
-      out.v[k] = 0.0;
-      out.w[k] = inside ? 0.5 * w0_ * (1.0 - std::cos(std::numbers::pi * xi / h_)) : 0.0;
-    }
+    profile_.velocity(query, out);
   }
-
-  gustwb::GustExtent extent() const override {
-    return {-x_f_, 2.0 * h_ - x_f_, std::abs(w0_), true};
-  }
+  gustwb::GustExtent extent() const override { return profile_.extent(); }
 
  private:
-  double x_f_;          // front at t = 0 [c]
-  double u_eas_ = 0.0;  // U_ds [m/s EAS]
-  double u_tas_ = 0.0;  // U_ds [m/s TAS]
-  double w0_ = 0.0;     // U_ds / V_inf, signed
-  double h_ = 0.0;      // H [c]
+  gustwb::gust::OneMinusCosineProfile profile_;  // w0 = U_ds / V_inf, signed; H [c]
+  double u_eas_ = 0.0;                           // U_ds [m/s EAS]
+  double u_tas_ = 0.0;                           // U_ds [m/s TAS]
 };
 
 void registerAll(gustwb::PluginRegistrar& r) {

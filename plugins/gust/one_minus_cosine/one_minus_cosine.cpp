@@ -8,11 +8,9 @@
 //
 //   gust: {plugin: one_minus_cosine, amplitude_m_s: 15.24, gradient_chords: 12.5,
 //          start_chords: -2.0}
-#include <cmath>
-#include <numbers>
-
 #include "gustwb/gust_profile.hpp"
 #include "gustwb/plugin_abi.hpp"
+#include "one_minus_cosine_profile.hpp"
 
 namespace {
 
@@ -41,29 +39,17 @@ class OneMinusCosine final : public gustwb::GustProfile {
   }
 
   OneMinusCosine(const gustwb::ParamSet& p, const gustwb::PluginContext& context)
-      : w0_(p.real("amplitude_m_s") / context.reference->velocity *
-            (p.string("sense") == "down" ? -1.0 : 1.0)),
-        h_(p.real("gradient_chords")),
-        x_f_(p.real("start_chords")) {}
+      : profile_{p.real("amplitude_m_s") / context.reference->velocity *
+                     (p.string("sense") == "down" ? -1.0 : 1.0),
+                 p.real("gradient_chords"), p.real("start_chords")} {}
 
   void velocity(const gustwb::GustQuery& query, const gustwb::GustVelocity& out) const override {
-    for (std::size_t k = 0; k < query.s.size(); ++k) {
-      const double xi = query.s[k] + x_f_;
-      const bool inside = xi >= 0.0 && xi <= 2.0 * h_;
-      out.u[k] = 0.0;
-      out.v[k] = 0.0;
-      out.w[k] = inside ? 0.5 * w0_ * (1.0 - std::cos(std::numbers::pi * xi / h_)) : 0.0;
-    }
+    profile_.velocity(query, out);
   }
-
-  gustwb::GustExtent extent() const override {
-    return {-x_f_, 2.0 * h_ - x_f_, std::abs(w0_), true};
-  }
+  gustwb::GustExtent extent() const override { return profile_.extent(); }
 
  private:
-  double w0_;   // W0 / V_inf, signed
-  double h_;    // H [c]
-  double x_f_;  // front at t = 0 [c]
+  gustwb::gust::OneMinusCosineProfile profile_;
 };
 
 void registerAll(gustwb::PluginRegistrar& r) {

@@ -1,0 +1,36 @@
+// The one-minus-cosine profile of Eq. 10 that the 1-cos gust plugins share (the paper's, and the
+// CS-25.341(a) design gust's), header-only: each plugin compiles its own copy.
+//
+//   w_g = (W0 / 2) [1 - cos(pi xi / H)]   for 0 <= xi <= 2 H,   zero before and after,
+//
+// xi = s + x_f the distance travelled into the gust [c], x_f the body-x position of the gust
+// front at t = 0 relative to the reference point [c], H the gradient distance [c], W0 the peak
+// [V_inf], signed (negative: a down gust).
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+#include "gustwb/gust_profile.hpp"
+
+namespace gustwb::gust {
+
+struct OneMinusCosineProfile {
+  double w0 = 0.0;   // W0 / V_inf, signed
+  double h = 1.0;    // H [c]
+  double x_f = 0.0;  // front at t = 0 [c]
+
+  void velocity(const GustQuery& query, const GustVelocity& out) const {
+    for (std::size_t k = 0; k < query.s.size(); ++k) {
+      const double xi = query.s[k] + x_f;
+      const bool inside = xi >= 0.0 && xi <= 2.0 * h;
+      out.u[k] = 0.0;
+      out.v[k] = 0.0;
+      out.w[k] = inside ? 0.5 * w0 * (1.0 - std::cos(std::numbers::pi * xi / h)) : 0.0;
+    }
+  }
+
+  GustExtent extent() const { return {-x_f, 2.0 * h - x_f, std::abs(w0), true}; }
+};
+
+}  // namespace gustwb::gust
