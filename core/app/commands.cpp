@@ -105,22 +105,7 @@ int run(const RunOptions& options) {
             "--resume continues a run in its own directory: give it without --output "
             "and --force");
       dir = std::filesystem::absolute(*options.resume);
-      if (!std::filesystem::exists(dir / kResolvedWorkflowFile))
-        throw Error(fmt::format("--resume {}: not a gustwb run directory (it has no {})",
-                                dir.string(), kResolvedWorkflowFile));
-      // Only what does not change the past may differ (case/resume_compatibility.hpp): the
-      // number of steps and the output settings.
-      std::ifstream stored_file(dir / kResolvedWorkflowFile);
-      const std::string stored((std::istreambuf_iterator<char>(stored_file)),
-                               std::istreambuf_iterator<char>());
-      const std::vector<std::string> differ = pastDifferences(stored, resolved);
-      if (!differ.empty())
-        throw Error(fmt::format(
-            "--resume {}: the workflow differs from the run's ({}) in {} that shaped what was "
-            "computed: {}; a resume may change only time.steps and the output section",
-            dir.string(), (dir / kResolvedWorkflowFile).string(),
-            differ.size() == 1 ? "a key" : std::to_string(differ.size()) + " keys",
-            fmt::join(differ, "; ")));
+      checkResumable(dir, resolved, "run");
       resume = io::newestCheckpoint(
           dir, pastHash(resolved), [&](const std::filesystem::path& file, const std::string& why) {
             run_log.log->warn("checkpoint {} refused: {}; trying the one before", file.string(),

@@ -6,7 +6,6 @@
 // cases in sweep.csv are done, the next one resumes from its checkpoint (or starts), the rest
 // run.
 #include <fstream>
-#include <iterator>
 
 #include <fmt/format.h>
 
@@ -65,16 +64,7 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
           "--resume continues a sweep in its own directory: give it without --output "
           "and --force");
     dir = std::filesystem::absolute(*options.resume);
-    std::ifstream stored_file(dir / kResolvedWorkflowFile);
-    if (!stored_file)
-      throw Error(fmt::format("--resume {}: not a gustwb run directory (it has no {})",
-                              dir.string(), kResolvedWorkflowFile));
-    const std::string stored((std::istreambuf_iterator<char>(stored_file)),
-                             std::istreambuf_iterator<char>());
-    const auto differ = pastDifferences(stored, resolved);
-    if (!differ.empty())
-      throw Error(fmt::format("--resume {}: the workflow differs from the sweep's in: {}",
-                              dir.string(), fmt::join(differ, "; ")));
+    checkResumable(dir, resolved, "sweep");
     lock = RunDirectoryLock(dir);
     done = casesDone(dir / "sweep.csv");
   } else {

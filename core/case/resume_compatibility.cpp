@@ -1,9 +1,16 @@
 #include "case/resume_compatibility.hpp"
 
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <utility>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "gustwb/error.hpp"
 #include "io/byte_stream.hpp"
+#include "io/run_directory.hpp"
 #include "io/yaml_tree.hpp"
 
 namespace gustwb {
@@ -70,6 +77,26 @@ std::vector<std::string> pastDifferences(const std::string& run_yaml,
   for (const auto& [path, value] : given)
     if (!in_run.count(path)) out.push_back(path + ": " + value + " given, not in the run");
   return out;
+}
+
+std::string checkResumable(const std::filesystem::path& dir, const std::string& given_yaml,
+                           const std::string& what) {
+  const std::filesystem::path file = dir / kResolvedWorkflowFile;
+  std::ifstream in(file);
+  if (!std::filesystem::exists(file) || !in)
+    throw Error(fmt::format("--resume {}: not a gustwb run directory (it has no {})", dir.string(),
+                            kResolvedWorkflowFile));
+  const std::string stored((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // Only what does not change the past may differ: the number of steps and the output settings.
+  const std::vector<std::string> differ = pastDifferences(stored, given_yaml);
+  if (!differ.empty())
+    throw Error(fmt::format(
+        "--resume {}: the workflow differs from the {}'s ({}) in {} that shaped what was "
+        "computed: {}; a resume may change only time.steps and the output section",
+        dir.string(), what, file.string(),
+        differ.size() == 1 ? "a key" : std::to_string(differ.size()) + " keys",
+        fmt::join(differ, "; ")));
+  return stored;
 }
 
 }  // namespace gustwb

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,5 +21,12 @@ std::uint64_t pastHash(const std::string& resolved_yaml);
 // given: "time.dt: 0.05 in the run, 0.1 given" (a key only in one: "... not in the run").
 std::vector<std::string> pastDifferences(const std::string& run_yaml,
                                          const std::string& given_yaml);
+
+// The check of `--resume DIR` that every resumed thing (a run, a sweep) makes: DIR holds a
+// resolved workflow (workflow.resolved.yaml) and it differs from `given_yaml` only where a resume
+// may. Returns the run's resolved workflow; throws gustwb::Error naming DIR and every key that
+// differs. what: "run" or "sweep", for the message.
+std::string checkResumable(const std::filesystem::path& dir, const std::string& given_yaml,
+                           const std::string& what);
 
 }  // namespace gustwb
