@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "expected_plugins.hpp"
+#include "gustwb/plugin_abi.hpp"
 #include "support/test_support.hpp"
 
 namespace gustwb {
@@ -42,8 +43,9 @@ TEST(PluginLoader, WrongAbi) {
   const std::string f = fixture("wrong_abi");
   EXPECT_THAT([&] { r.loadFile(f); },
               ThrowsMessage<Error>("plugin '" + f +
-                                   "' was built for plugin ABI 999, but this gustwb supports ABI "
-                                   "3: rebuild the plugin against this gustwb"));
+                                   "' was built for plugin ABI 999, but this gustwb supports ABI " +
+                                   std::to_string(GUSTWB_PLUGIN_ABI) +
+                                   ": rebuild the plugin against this gustwb"));
 }
 
 TEST(PluginLoader, WrongBuildTag) {
@@ -106,7 +108,7 @@ TEST(PluginLoader, UnknownNameListsTheRegisteredNamesAndTheFoldersSearched) {
               ThrowsMessage<Error>(
                   "no gust plugin named 'one_minus_cosin'; did you mean 'one_minus_cosine'? "
                   "Registered gust plugins: cs25_discrete, harmonic, one_minus_cosine, "
-                  "sharp_edged. Folders "
+                  "sharp_edged, von_karman. Folders "
                   "searched: " +
                   folder.string() +
                   ", /nonexistent/plugins (add folders with GUSTWB_PLUGIN_PATH or plugins.paths "

@@ -11,7 +11,9 @@
 // batched: one call for many points.
 #pragma once
 
+#include <functional>
 #include <limits>
+#include <optional>
 #include <span>
 
 #include <Eigen/Core>
@@ -37,6 +39,20 @@ struct GustExtent {
   bool continuous = true;  // continuous in s (1-cos, harmonic) or not (sharp-edged)
 };
 
+// What a stochastic gust (continuous turbulence) draws its realisations from, so that the
+// response of a linear model can be found in the frequency domain too. The vertical component,
+// frozen in the air: spatial frequency as the reduced k = Omega c [rad per chord] (a temporal
+// frequency omega [rad/s] is k V / c at the reference point).
+struct GustSpectrum {
+  double sigma = 0.0;  // the target rms of w [V_inf]: sigma^2 = integral of phi over (0, inf)
+  // One-sided PSD of w: the variance in [k, k + dk] is phi(k) dk [V_inf^2 per (rad/c)].
+  std::function<double(double)> phi;
+  // The band the realisations contain [rad/c]: below k_min the record is too short, above
+  // k_max the field is band-limited (what lies outside is not in the time histories either).
+  double k_min = 0.0;
+  double k_max = std::numeric_limits<double>::infinity();
+};
+
 class GUSTWB_API GustProfile : public PluginObject {
  public:
   static constexpr PluginKind kind = PluginKind::Gust;
@@ -44,6 +60,8 @@ class GUSTWB_API GustProfile : public PluginObject {
 
   virtual void velocity(const GustQuery& query, const GustVelocity& out) const = 0;
   virtual GustExtent extent() const = 0;
+  // A stochastic gust's spectrum; a discrete gust has none.
+  virtual std::optional<GustSpectrum> spectrum() const { return std::nullopt; }
 
   // One point, for callers that need one value [V_inf].
   Eigen::Vector3d velocityAt(double s, double y = 0.0) const;

@@ -1,0 +1,165 @@
+// Continuous turbulence (CS-25.341(b)) in the time domain: a realisation of the von Karman
+// spectrum (von_karman_spectrum.hpp), frozen in the air, that the aircraft flies through.
+//
+// The field is sampled along the flight path at dx = lambda_min / 16 (lambda_min the shortest
+// wavelength it contains), synthesised by spectral_synthesis.hpp and interpolated linearly
+// between samples (at lambda_min that keeps sinc^2(pi/16) = 98.7 % of the variance). It starts
+// at the front (s = -x_f) and ends length_m later, each end ramped in by a half cosine over
+// 2 lambda_min so that the gust stays continuous. The vertical component always, the lateral
+// one (the same spectrum, its own random numbers) when asked; uniform along the span.
+//
+// Units: sigma and L in SI at the boundary; inside, s in chords and w in V_inf.
+//
+//   gust: {plugin: von_karman, sigma_m_s: 1.0, length_m: 200000, seed: 1}
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "gustwb/gust_profile.hpp"
+#include "gustwb/plugin_abi.hpp"
+#include "spectral_synthesis.hpp"
+#include "von_karman_spectrum.hpp"
+
+namespace {
+
+namespace vk = gustwb::von_karman;
+
+constexpr double kSamplesPerWavelength = 16.0;
+constexpr std::size_t kMaxSamples = std::size_t(1) << 24;  // 128 MB a component
+
+class VonKarman final : public gustwb::GustProfile {
+ public:
+  static gustwb::ParamSchema schema() {
+    gustwb::ParamSchema s;
+    s.real("sigma_m_s").unit("m/s").required().above(0.0).doc(
+        "rms gust velocity sigma_w (TAS); 1 m/s makes the loads' rms their A-bar");
+    s.real("scale_length_m")
+        .unit("m")
+        .byDefault(762.0)
+        .above(0.0)
+        .doc("Scale length L of the von Karman spectrum (CS-25.341(b): 762 m)");
+    s.real("length_m").unit("m").required().above(0.0).doc(
+        "Distance of turbulence the aircraft flies through (the record: the longer, the "
+        "closer its statistics come to the spectrum's)");
+    s.real("shortest_wavelength_chords")
+        .unit("c")
+        .byDefault(2.0)
+        .above(0.0)
+        .doc("Band limit: no component shorter than this wavelength (2 pi / k_max)");
+    s.integer("seed").unit("-").byDefault(1).atLeast(0).doc(
+        "Seed of the random numbers: the same seed gives the same gust");
+    s.boolean("lateral").byDefault(false).doc(
+        "Also a lateral component v (the same spectrum, independent of w)");
+    s.real("start_chords")
+        .unit("c")
+        .byDefault(0.0)
+        .doc("Body-x position of the turbulence's front at t = 0 from the reference point (x aft)");
+    return s;
+  }
+
+  VonKarman(const gustwb::ParamSet& p, const gustwb::PluginContext& context)
+      : c_(context.reference->chord),
+        V_(context.reference->velocity),
+        sigma_(p.real("sigma_m_s")),
+        L_(p.real("scale_length_m")),
+        x_f_(p.real("start_chords")) {
+    const double lambda_min = p.real("shortest_wavelength_chords");  // [c]
+    length_ = p.real("length_m") / c_;                                // [c]
+    if (length_ < 8.0 * lambda_min)
+      p.fail("length_m", fmt::format("the record is {:.4g} chords, shorter than 8 of its shortest "
+                                     "wavelengths ({:.4g} c): give a longer length_m",
+                                     length_, 8.0 * lambda_min));
+    dx_ = lambda_min / kSamplesPerWavelength;
+    std::size_t N = 1;
+    while (double(N - 1) * dx_ < length_) N *= 2;
+    if (N > kMaxSamples)
+      p.fail("length_m",
+             fmt::format("{:.4g} m at a shortest wavelength of {:.4g} c needs {} samples, more "
+                         "than the {} allowed: shorten length_m or lengthen "
+                         "shortest_wavelength_chords",
+                         p.real("length_m"), lambda_min, N, kMaxSamples));
+    k_min_ = 2.0 * std::numbers::pi / (double(N) * dx_);
+    k_max_ = 2.0 * std::numbers::pi / lambda_min;
+    taper_ = 2.0 * lambda_min;
+    const vk::SynthesisGrid grid{N, dx_, k_max_};
+    const auto seed = std::uint64_t(p.integer("seed"));
+    w_ = vk::synthesise([this](double k) { return phi(k); }, grid, 2 * seed);
+    if (p.boolean("lateral")) v_ = vk::synthesise([this](double k) { return phi(k); }, grid,
+                                                   2 * seed + 1);
+    w_.resize(std::size_t(std::floor(length_ / dx_)) + 1);
+    for (std::size_t j = 0; j < w_.size(); ++j) {
+      w_[j] *= ramp(double(j) * dx_);
+      peak_ = std::max(peak_, std::abs(w_[j]));
+    }
+    if (!v_.empty()) {
+      v_.resize(w_.size());
+      for (std::size_t j = 0; j < v_.size(); ++j) v_[j] *= ramp(double(j) * dx_);
+    }
+  }
+
+  void velocity(const gustwb::GustQuery& query, const gustwb::GustVelocity& out) const override {
+    for (std::size_t i = 0; i < query.s.size(); ++i) {
+      const double x = query.s[i] + x_f_;  // into the field [c]
+      out.u[i] = 0.0;
+      out.v[i] = v_.empty() ? 0.0 : sample(v_, x);
+      out.w[i] = sample(w_, x);
+    }
+  }
+
+  gustwb::GustExtent extent() const override {
+    return {-x_f_, -x_f_ + double(w_.size() - 1) * dx_, peak_, true};
+  }
+
+  std::optional<gustwb::GustSpectrum> spectrum() const override {
+    gustwb::GustSpectrum s;
+    s.sigma = sigma_ / V_;
+    s.phi = [c = c_, V = V_, sigma = sigma_, L = L_](double k) {
+      return vk::transversePsd(k / c, sigma, L) / (c * V * V);
+    };
+    s.k_min = k_min_;
+    s.k_max = k_max_;
+    return s;
+  }
+
+ private:
+  // phi(k) [V_inf^2 per rad/c] at k = Omega c (the variance in dk is Phi(Omega) dk / c).
+  double phi(double k) const { return vk::transversePsd(k / c_, sigma_, L_) / (c_ * V_ * V_); }
+
+  // The half-cosine ramp in at the front and out at the end of the record [-].
+  double ramp(double x) const {
+    const double end = std::floor(length_ / dx_) * dx_;
+    const double d = std::min(x, end - x);
+    if (d >= taper_) return 1.0;
+    return 0.5 * (1.0 - std::cos(std::numbers::pi * std::max(d, 0.0) / taper_));
+  }
+
+  // Linear between samples; zero outside the record [V_inf].
+  double sample(const std::vector<double>& f, double x) const {
+    if (!(x >= 0.0)) return 0.0;
+    const double j = x / dx_;
+    const auto j0 = std::size_t(j);
+    if (j0 + 1 >= f.size()) return j0 + 1 == f.size() && j == double(j0) ? f[j0] : 0.0;
+    const double t = j - double(j0);
+    return (1.0 - t) * f[j0] + t * f[j0 + 1];
+  }
+
+  double c_, V_;      // chord [m], V_inf [m/s]
+  double sigma_, L_;  // [m/s], [m]
+  double x_f_;        // front at t = 0 [c]
+  double length_ = 0.0, dx_ = 0.0, taper_ = 0.0;  // [c]
+  double k_min_ = 0.0, k_max_ = 0.0;              // [rad/c]
+  double peak_ = 0.0;                             // [V_inf]
+  std::vector<double> w_, v_;                     // samples [V_inf]
+};
+
+void registerAll(gustwb::PluginRegistrar& r) {
+  r.add<VonKarman>("von_karman",
+                   "Continuous turbulence: a seeded realisation of the von Karman spectrum, "
+                   "frozen in the air (CS-25.341(b))");
+}
+
+}  // namespace
+
+GUSTWB_PLUGIN("gustwb-gust-von_karman", "0.1.0", registerAll)
