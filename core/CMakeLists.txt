@@ -86,6 +86,8 @@ add_library(gustwb_core SHARED
   dynamics/modal_projection.cpp
   dynamics/matrix_pencil.cpp
   dynamics/history_damping.cpp
+  dynamics/welch_psd.cpp
+  dynamics/frequency_response.cpp
   aero/quasi_steady.cpp
   aero/cfd_model.cpp
   aero/builtins.cpp
@@ -94,6 +96,7 @@ add_library(gustwb_core SHARED
   coupling/time_loop.cpp
   coupling/gust_in_time.cpp
   coupling/sweep.cpp
+  coupling/turbulence_response.cpp
   coupling/coupled_run.cpp)
 add_library(gustwb::core ALIAS gustwb_core)
 target_include_directories(gustwb_core

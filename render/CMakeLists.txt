@@ -8,6 +8,7 @@ add_library(gustwb_render SHARED
   history_plots.cpp
   section_plots.cpp
   sweep_plots.cpp
+  spectra_plots.cpp
   convergence_plots.cpp
   field_snapshot.cpp
   field_series.cpp

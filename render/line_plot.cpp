@@ -28,16 +28,23 @@ namespace gustwb::render {
 
 namespace {
 
-// The data range of the series along x or y, widened by 4 % (and around a constant).
-std::array<double, 2> range(const std::vector<Series>& series, bool along_x) {
+// The data range of the series along x or y, widened by 4 % (and around a constant); on a
+// logarithmic axis of the positive values, widened by a factor of 1.2.
+std::array<double, 2> range(const std::vector<Series>& series, bool along_x, bool log) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   for (const Series& s : series)
     for (double v : along_x ? s.x : s.y)
-      if (std::isfinite(v)) {
+      if (std::isfinite(v) && (!log || v > 0.0)) {
         lo = std::min(lo, v);
         hi = std::max(hi, v);
       }
-  if (!std::isfinite(lo)) return {0.0, 1.0};
+  if (!std::isfinite(lo)) return {log ? 0.1 : 0.0, 1.0};
+  if (log) {
+    if (hi == lo) hi = 10.0 * lo;
+    // Six decades below the top at most: a spectrum's leakage beyond its band is not news.
+    return along_x ? std::array<double, 2>{lo, hi}
+                   : std::array<double, 2>{std::max(lo, 1e-6 * hi) / 1.2, hi * 1.2};
+  }
   if (along_x) {
     if (hi == lo) hi = lo + 1.0;
     return {lo, hi};
@@ -83,12 +90,12 @@ PlotFrame writeLinePlot(const LinePlot& plot, const std::filesystem::path& png) 
     vtkNew<vtkDoubleArray> x, y;
     x->SetName(plot.x_label.c_str());
     y->SetName(s.name.empty() ? plot.y_label.c_str() : s.name.c_str());
-    x->SetNumberOfValues(vtkIdType(s.x.size()));
-    y->SetNumberOfValues(vtkIdType(s.y.size()));
-    for (std::size_t n = 0; n < s.x.size(); ++n) {
-      x->SetValue(vtkIdType(n), s.x[n]);
-      y->SetValue(vtkIdType(n), s.y[n]);
-    }
+    // A logarithmic axis shows only the positive values.
+    for (std::size_t n = 0; n < s.x.size(); ++n)
+      if ((!plot.log_x || s.x[n] > 0.0) && (!plot.log_y || s.y[n] > 0.0)) {
+        x->InsertNextValue(s.x[n]);
+        y->InsertNextValue(s.y[n]);
+      }
     table->AddColumn(x);
     table->AddColumn(y);
     tables.push_back(table);
@@ -100,8 +107,8 @@ PlotFrame writeLinePlot(const LinePlot& plot, const std::filesystem::path& png) 
       if (auto* points = vtkPlotPoints::SafeDownCast(line))
         points->SetMarkerStyle(vtkPlotPoints::CIRCLE);
   }
-  const auto xr = range(plot.series, true);
-  const auto yr = range(plot.series, false);
+  const auto xr = range(plot.series, true, plot.log_x);
+  const auto yr = range(plot.series, false, plot.log_y);
   vtkAxis* bottom = chart->GetAxis(vtkAxis::BOTTOM);
   vtkAxis* left = chart->GetAxis(vtkAxis::LEFT);
   bottom->SetTitle(plot.x_label);
@@ -111,11 +118,18 @@ PlotFrame writeLinePlot(const LinePlot& plot, const std::filesystem::path& png) 
     axis->GetLabelProperties()->SetFontSize(14);
     axis->SetBehavior(vtkAxis::FIXED);
   }
-  bottom->SetRange(xr[0], xr[1]);
-  if (plot.reverse_y)
-    left->SetRange(yr[1], yr[0]);
+  // A logarithmic axis takes its range in data units (SetUnscaledRange), a linear one in its own.
+  bottom->SetLogScale(plot.log_x);
+  left->SetLogScale(plot.log_y);
+  if (plot.log_x)
+    bottom->SetUnscaledRange(xr[0], xr[1]);
   else
-    left->SetRange(yr[0], yr[1]);
+    bottom->SetRange(xr[0], xr[1]);
+  const std::array<double, 2> y_ends = plot.reverse_y ? std::array<double, 2>{yr[1], yr[0]} : yr;
+  if (plot.log_y)
+    left->SetUnscaledRange(y_ends[0], y_ends[1]);
+  else
+    left->SetRange(y_ends[0], y_ends[1]);
   window->Render();
   writeWindowPng(window, png);
 

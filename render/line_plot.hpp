@@ -21,13 +21,14 @@ struct LinePlot {
   std::string x_label, y_label;  // with units: "t [s]", "CL"
   std::vector<Series> series;
   bool reverse_y = false;  // the y axis growing downwards (Cp, as aerodynamicists plot it)
+  bool log_x = false, log_y = false;  // logarithmic axes (spectra); non-positive values unshown
   int width = 1000, height = 600;
 };
 
 // Where the data went in the image: the pixel columns and rows (row 0 at the top, as in the
 // PNG) of the axis ends, and the data ranges the axes show. A data point (x, y) is drawn at
 // column x_pixel[0] + (x - x_range[0]) / (x_range[1] - x_range[0]) (x_pixel[1] - x_pixel[0]),
-// and the like for rows.
+// and the like for rows. On a logarithmic axis the ranges are of log10 of the data.
 struct PlotFrame {
   std::array<double, 2> x_pixel{0, 0}, y_pixel{0, 0};
   std::array<double, 2> x_range{0, 1}, y_range{0, 1};

@@ -16,6 +16,7 @@
 #include "render/history_plots.hpp"
 #include "render/mode_images.hpp"
 #include "render/section_plots.hpp"
+#include "render/spectra_plots.hpp"
 #include "render/sweep_plots.hpp"
 
 namespace gustwb::render {
@@ -172,6 +173,7 @@ void RunRenderer::drawPlots(const std::string& main_label) {
     plots_written_ += long(writeHistoryPlots(runs, case_name_, run_dir_ / "plots").size());
     plots_written_ += long(writeSectionPlots(run_dir_, case_name_).size());
     plots_written_ += long(writeConvergencePlots(run_dir_, case_name_).size());
+    plots_written_ += long(writeSpectraPlots(run_dir_, case_name_).size());
   } catch (const Error& e) {
     imagesFailed(e.what());
   } catch (const std::exception& e) {

@@ -29,6 +29,8 @@ target_compile_definitions(gustwb_test_support PUBLIC
   GUSTWB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_executable(unit_tests
+  unit/welch_psd_test.cpp
+  unit/frequency_response_test.cpp
   unit/entropy_fix_test.cpp
   unit/interface_test.cpp
   unit/params_test.cpp
@@ -95,7 +97,10 @@ add_executable(verification_tests
   verification/wing_3d_test.cpp
   verification/plate_modes_test.cpp
   verification/plate_deformation_test.cpp
-  verification/cs25_gust_test.cpp)
+  verification/cs25_gust_test.cpp
+  verification/continuous_turbulence_test.cpp)
+target_include_directories(verification_tests PRIVATE
+                           ${PROJECT_SOURCE_DIR}/plugins/gust/von_karman)
 target_link_libraries(verification_tests PRIVATE gustwb_test_support gustwb_plate_fe
                       GTest::gtest_main)
 add_dependencies(verification_tests ${plugin_targets})
@@ -123,6 +128,7 @@ set(shipped_workflows
   sst_quasi_steady_1mcos_pitch
   sst_quasi_steady_harmonic
   sst_quasi_steady_gust_sweep
+  sst_continuous_turbulence
   sst_plate_modes)
 foreach(wf IN LISTS shipped_workflows)
   add_test(NAME workflow.check.${wf}
@@ -330,6 +336,19 @@ add_test(NAME workflow.files.sst_quasi_steady_gust_sweep
 set_tests_properties(workflow.files.sst_quasi_steady_gust_sweep PROPERTIES
   DEPENDS workflow.run.sst_quasi_steady_gust_sweep
   PASS_REGULAR_EXPRESSION "case,gust.gradient_m,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]]\ncase_01,9,[0-9.]+,[-0-9.]+,[0-9.]+\n.*case_07,107,[0-9.]+,.*case_12,81[.]50[0-9]*,.*refined: the largest peak [|]dn [[]g[]][|] = 1[.]494[0-9]* at gust[.]gradient_m = 80, bracketed in [[]77[.]08[0-9]*, 81[.]50[0-9]*[]]")
+# Continuous turbulence (issue 19): the shipped workflow writes its statistics with the
+# frequency domain's beside them, the spectra and their plots. Seed 1 of this record lies +3.2 %
+# (dn) from the frequency domain, within one realisation's scatter (the verification test
+# averages 8: 1.0003); the theta row's N0 in the sub-hertz band of the short period.
+add_test(NAME workflow.files.sst_continuous_turbulence
+         COMMAND ${CMAKE_COMMAND} -E cat
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_continuous_turbulence/turbulence.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_continuous_turbulence/plots/spectra_dn.png
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_continuous_turbulence/spectra.csv)
+set_tests_properties(workflow.files.sst_continuous_turbulence PROPERTIES
+  DEPENDS workflow.run.sst_continuous_turbulence
+  PASS_REGULAR_EXPRESSION "quasi_steady,dn [[]g[]],0[.]06[0-9]+,0[.]06[0-9]+,[0-9.]+,0[.]0616[0-9]*,0[.]0616[0-9]*,4[.]0[0-9]*,[-+]?[0-3][.][0-9]+
+.*quasi_steady,theta [[]deg[]],0[.]2[0-9]+,0[.]2[0-9]+,0[.][0-9]+,.*f [[]Hz[]],k [[]rad/c[]],w_g von Karman")
 add_test(NAME coupled.sweep_pitch_damping
          COMMAND gustwb run ${CMAKE_CURRENT_SOURCE_DIR}/coupled/sweep_pitch_damping.yaml
                  --output ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_pitch_damping --force)

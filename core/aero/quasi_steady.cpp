@@ -66,4 +66,33 @@ void QuasiSteady::subiterate(const MotionState& state, AeroLoads& loads) {
   loads.cd = cd_0_;
 }
 
+dynamics::LinearLoads QuasiSteady::linearize() const {
+  // d_alpha = P_theta . q + w_g / V - P_z . q' / V (P_z, P_theta: the modes' plunge and pitch
+  // at the moment point); f_z = qS dCL, m_y = qS c dCm; F = P_z f_z + P_theta m_y.
+  const std::size_t n = projection_.modes();
+  const double V = reference_.velocity, c = reference_.chord;
+  const double qS = reference_.dynamicPressure() * reference_.area;  // [N]
+  Eigen::VectorXd P_z(n), P_theta(n);
+  std::vector<double> unit(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) {
+    unit[i] = 1.0;
+    P_z(Eigen::Index(i)) = projection_.displacement(0, unit).z();
+    P_theta(Eigen::Index(i)) = projection_.rotation(0, unit).y();
+    unit[i] = 0.0;
+  }
+  const Eigen::RowVectorXd alpha_q = P_theta.transpose(), alpha_qdot = -P_z.transpose() / V;
+  const Eigen::RowVectorXd theta_dot_term = cm_q_ * c / (2.0 * V) * P_theta.transpose();
+  dynamics::LinearLoads L;
+  L.cl_q = cl_alpha_ * alpha_q;
+  L.cl_qdot = cl_alpha_ * alpha_qdot;
+  L.cl_w = cl_alpha_;
+  L.cm_q = cm_alpha_ * alpha_q;
+  L.cm_qdot = cm_alpha_ * alpha_qdot + theta_dot_term;
+  L.cm_w = cm_alpha_;
+  L.A_q = qS * (P_z * L.cl_q + c * P_theta * L.cm_q);
+  L.A_qdot = qS * (P_z * L.cl_qdot + c * P_theta * L.cm_qdot);
+  L.b = qS * (P_z * L.cl_w + c * P_theta * L.cm_w);
+  return L;
+}
+
 }  // namespace gustwb

@@ -9,6 +9,7 @@
 // plunge alone this is Eq. 7: M z'' = q S CL_alpha (w - z') / V.
 #pragma once
 
+#include "dynamics/frequency_response.hpp"
 #include "gustwb/aerodynamic_model.hpp"
 #include "gustwb/modal_projection.hpp"
 
@@ -25,6 +26,10 @@ class QuasiSteady final : public AerodynamicModel {
   void beginStep(double t_next, double dt, double phi) override;
   void subiterate(const MotionState& state, AeroLoads& loads) override;
   void endStep() override {}
+
+  // The loads as linear functions of q, q' and w_g (frequency_response.hpp), after bind: the
+  // same model, for the frequency domain.
+  dynamics::LinearLoads linearize() const;
 
  private:
   ReferenceCondition reference_;

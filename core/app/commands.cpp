@@ -20,6 +20,7 @@
 #include "case/resume_compatibility.hpp"
 #include "case/workflow.hpp"
 #include "coupling/coupled_run.hpp"
+#include "coupling/turbulence_response.hpp"
 #include "io/atomic_file.hpp"
 #include "io/byte_stream.hpp"
 #include "io/checkpoint.hpp"
@@ -213,6 +214,17 @@ int run(const RunOptions& options) {
       comparison.stop = &g_stop;
       if (const int status = runWith(*models.comparison, name, comparison); status != kExitOk)
         return status;
+    }
+    if (models.gust->spectrum()) {
+      // Continuous turbulence: the statistics of each run, and the frequency domain's.
+      std::vector<TurbulenceRun> runs = {
+          {wf.aerodynamics.entry->name, models.aerodynamics.get(), dir / kHistoryFile}};
+      if (models.comparison)
+        runs.push_back({wf.comparison.entry->name, models.comparison.get(),
+                        dir / ("history_" + wf.comparison.entry->name + ".csv")});
+      writeTurbulenceResponse(wf, *models.gust, models.structure->modes(), runs, dir, log);
+      log->info("wrote {} and {}", (dir / "turbulence.csv").string(),
+                (dir / "spectra.csv").string());
     }
     renderer.drawPlots(render::runLabel(wf));
     renderer.report();

@@ -30,7 +30,9 @@ bool isRunOutput(const std::string& name) {
                                                               "fields",
                                                               "images",
                                                               "plots"};
-  if (name == "checkpoints" || name == kLockFile || name == "sweep.csv") return true;
+  if (name == "checkpoints" || name == kLockFile || name == "sweep.csv" ||
+      name == "turbulence.csv" || name == "spectra.csv")
+    return true;
   // A sweep's cases: case_1 .. case_N (coupling/sweep.hpp).
   if (name.size() > 5 && name.rfind("case_", 0) == 0 &&
       name.find_first_not_of("0123456789", 5) == std::string::npos)

@@ -42,10 +42,9 @@ TEST(PluginLoader, WrongAbi) {
   PluginRegistry r;
   const std::string f = fixture("wrong_abi");
   EXPECT_THAT([&] { r.loadFile(f); },
-              ThrowsMessage<Error>("plugin '" + f +
-                                   "' was built for plugin ABI 999, but this gustwb supports ABI " +
-                                   std::to_string(GUSTWB_PLUGIN_ABI) +
-                                   ": rebuild the plugin against this gustwb"));
+              ThrowsMessage<Error>(
+                  "plugin '" + f + "' was built for plugin ABI 999, but this gustwb supports ABI " +
+                  std::to_string(GUSTWB_PLUGIN_ABI) + ": rebuild the plugin against this gustwb"));
 }
 
 TEST(PluginLoader, WrongBuildTag) {

@@ -33,16 +33,23 @@ class VonKarman final : public gustwb::GustProfile {
  public:
   static gustwb::ParamSchema schema() {
     gustwb::ParamSchema s;
-    s.real("sigma_m_s").unit("m/s").required().above(0.0).doc(
-        "rms gust velocity sigma_w (TAS); 1 m/s makes the loads' rms their A-bar");
+    s.real("sigma_m_s")
+        .unit("m/s")
+        .required()
+        .above(0.0)
+        .doc("rms gust velocity sigma_w (TAS); 1 m/s makes the loads' rms their A-bar");
     s.real("scale_length_m")
         .unit("m")
         .byDefault(762.0)
         .above(0.0)
         .doc("Scale length L of the von Karman spectrum (CS-25.341(b): 762 m)");
-    s.real("length_m").unit("m").required().above(0.0).doc(
-        "Distance of turbulence the aircraft flies through (the record: the longer, the "
-        "closer its statistics come to the spectrum's)");
+    s.real("length_m")
+        .unit("m")
+        .required()
+        .above(0.0)
+        .doc(
+            "Distance of turbulence the aircraft flies through (the record: the longer, the "
+            "closer its statistics come to the spectrum's)");
     s.real("shortest_wavelength_chords")
         .unit("c")
         .byDefault(2.0)
@@ -66,7 +73,7 @@ class VonKarman final : public gustwb::GustProfile {
         L_(p.real("scale_length_m")),
         x_f_(p.real("start_chords")) {
     const double lambda_min = p.real("shortest_wavelength_chords");  // [c]
-    length_ = p.real("length_m") / c_;                                // [c]
+    length_ = p.real("length_m") / c_;                               // [c]
     if (length_ < 8.0 * lambda_min)
       p.fail("length_m", fmt::format("the record is {:.4g} chords, shorter than 8 of its shortest "
                                      "wavelengths ({:.4g} c): give a longer length_m",
@@ -86,8 +93,8 @@ class VonKarman final : public gustwb::GustProfile {
     const vk::SynthesisGrid grid{N, dx_, k_max_};
     const auto seed = std::uint64_t(p.integer("seed"));
     w_ = vk::synthesise([this](double k) { return phi(k); }, grid, 2 * seed);
-    if (p.boolean("lateral")) v_ = vk::synthesise([this](double k) { return phi(k); }, grid,
-                                                   2 * seed + 1);
+    if (p.boolean("lateral"))
+      v_ = vk::synthesise([this](double k) { return phi(k); }, grid, 2 * seed + 1);
     w_.resize(std::size_t(std::floor(length_ / dx_)) + 1);
     for (std::size_t j = 0; j < w_.size(); ++j) {
       w_[j] *= ramp(double(j) * dx_);
@@ -145,9 +152,9 @@ class VonKarman final : public gustwb::GustProfile {
     return (1.0 - t) * f[j0] + t * f[j0 + 1];
   }
 
-  double c_, V_;      // chord [m], V_inf [m/s]
-  double sigma_, L_;  // [m/s], [m]
-  double x_f_;        // front at t = 0 [c]
+  double c_, V_;                                  // chord [m], V_inf [m/s]
+  double sigma_, L_;                              // [m/s], [m]
+  double x_f_;                                    // front at t = 0 [c]
   double length_ = 0.0, dx_ = 0.0, taper_ = 0.0;  // [c]
   double k_min_ = 0.0, k_max_ = 0.0;              // [rad/c]
   double peak_ = 0.0;                             // [V_inf]

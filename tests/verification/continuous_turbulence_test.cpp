@@ -1,0 +1,194 @@
+// Continuous turbulence (CS-25.341(b)): the von Karman spectrum, the von_karman plugin's
+// realisations, and the quasi-steady response in the time domain against the frequency domain.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "aero/quasi_steady.hpp"
+#include "case/workflow.hpp"
+#include "coupling/coupled_run.hpp"
+#include "coupling/turbulence_response.hpp"
+#include "dynamics/frequency_response.hpp"
+#include "dynamics/welch_psd.hpp"
+#include "gustwb/gust_profile.hpp"
+#include "io/history_table.hpp"
+#include "support/sst_quasi_steady_case.hpp"
+#include "support/test_support.hpp"
+#include "von_karman_spectrum.hpp"
+
+namespace gustwb {
+namespace {
+
+// The exact constant of the von Karman form: the a that makes the integral sigma^2,
+// Gamma(1/3) / (sqrt(pi) Gamma(5/6)) = 1.338975...
+const double kExactA =
+    std::tgamma(1.0 / 3.0) / (std::sqrt(std::numbers::pi) * std::tgamma(5.0 / 6.0));
+
+// int_0^inf f(Omega) dOmega by trapezoids in u = ln(Omega L) over e^-30 .. e^60 (the
+// integrand Omega f decays as e^(-2u/3) and e^u at the ends: the rest is below 1e-13).
+template <class F>
+double integrate(F f, double L) {
+  const int n = 40000;
+  const double u0 = -30.0, u1 = 60.0, du = (u1 - u0) / n;
+  double sum = 0.0;
+  for (int k = 0; k <= n; ++k) {
+    const double Omega = std::exp(u0 + k * du) / L;
+    sum += (k == 0 || k == n ? 0.5 : 1.0) * f(Omega) * Omega;
+  }
+  return sum * du;
+}
+
+TEST(VonKarmanSpectrum, IntegratesToSigmaSquaredToTheDigitsOfItsConstant) {
+  const double sigma = 1.7, L = 762.0;
+  const double vertical =
+      integrate([&](double Omega) { return von_karman::transversePsd(Omega, sigma, L); }, L);
+  const double longitudinal =
+      integrate([&](double Omega) { return von_karman::longitudinalPsd(Omega, sigma, L); }, L);
+  // With a = 1.339 in place of the exact 1.338975, the integral is sigma^2 * 1.338975 / 1.339.
+  EXPECT_NEAR(vertical / (sigma * sigma), kExactA / von_karman::kA, 1e-9);
+  EXPECT_NEAR(longitudinal / (sigma * sigma), kExactA / von_karman::kA, 1e-9);
+  EXPECT_NEAR(kExactA, 1.339, 3e-5);
+}
+
+std::unique_ptr<GustProfile> turbulence(long long seed, double length_m) {
+  return test::makePlugin<GustProfile>(
+      "von_karman", fmt::format("{{sigma_m_s: 1.0, length_m: {}, seed: {}}}", length_m, seed));
+}
+
+// w at s = 0, ds, 2 ds, ... [V_inf].
+std::vector<double> sampled(const GustProfile& g, double ds) {
+  const GustExtent x = g.extent();
+  std::vector<double> s, y, u, v, w;
+  for (double t = x.s_begin; t <= x.s_end; t += ds) s.push_back(t);
+  y.assign(s.size(), 0.0);
+  u.resize(s.size());
+  v.resize(s.size());
+  w.resize(s.size());
+  g.velocity({s, y}, {u, v, w});
+  return w;
+}
+
+TEST(VonKarmanGust, RealisationsFollowTheSpectrumWithinFivePercentOverTheBand) {
+  // 8 realisations of 200 km each (SST chord 2.754 m), sampled at 0.25 c, Welch segments of
+  // 2^14 samples: in bands of at least 64 bins (and 25 % wide), the averaged estimate's scatter
+  // is about 1 / sqrt(64 * 8 * 16 * 0.5), 1.2 %: 5 % is four of it.
+  const double ds = 0.25;
+  const std::size_t segment = 1 << 14;
+  std::vector<double> mean;
+  dynamics::PowerSpectrum psd;
+  GustSpectrum spectrum;
+  for (long long seed = 1; seed <= 8; ++seed) {
+    const auto g = turbulence(seed, 200000.0);
+    spectrum = *g->spectrum();
+    psd = dynamics::welch(sampled(*g, ds), ds, segment);  // per cycle per chord
+    if (mean.empty()) mean.assign(psd.density.size(), 0.0);
+    for (std::size_t m = 0; m < mean.size(); ++m) mean[m] += psd.density[m] / 8.0;
+  }
+  // The target per cycle per chord: phi(k) dk with k = 2 pi f.
+  auto target = [&](double f) {
+    return 2.0 * std::numbers::pi * spectrum.phi(2.0 * std::numbers::pi * f);
+  };
+  const double f_top = 0.9 * spectrum.k_max / (2.0 * std::numbers::pi);
+  std::size_t m0 = 4, bands = 0;
+  while (true) {
+    const std::size_t width = std::max<std::size_t>(64, m0 / 4);
+    const std::size_t m1 = m0 + width;
+    if (psd.frequency[m1] > f_top) break;
+    double measured = 0.0, expected = 0.0;
+    for (std::size_t m = m0; m < m1; ++m) {
+      measured += mean[m];
+      expected += target(psd.frequency[m]);
+    }
+    EXPECT_NEAR(measured / expected, 1.0, 0.05)
+        << "band " << psd.frequency[m0] << " .. " << psd.frequency[m1] << " cycles per chord";
+    ++bands;
+    m0 = m1;
+  }
+  EXPECT_GE(bands, 10u);
+}
+
+TEST(VonKarmanGust, TheSameSeedGivesTheSameGustBitForBitAndAnotherSeedAnother) {
+  const auto a = sampled(*turbulence(11, 20000.0), 0.37);
+  const auto b = sampled(*turbulence(11, 20000.0), 0.37);
+  const auto c = sampled(*turbulence(12, 20000.0), 0.37);
+  ASSERT_EQ(a.size(), c.size());
+  EXPECT_EQ(a, b);
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < a.size(); ++k) same += a[k] == c[k];
+  EXPECT_LT(same, a.size() / 100);  // only the ramps' zeros agree
+}
+
+// The SST in plunge and pitch in a harmonic gust: the time loop's steady-state dn against the
+// frequency response's |H_dn| (the same model both ways; BDF2 at omega dt = 0.0025 is exact to
+// 1e-5, the fit of the last ten periods to the sampling).
+TEST(QuasiSteadyFrequencyResponse, MatchesTheTimeLoopInAHarmonicGust) {
+  test::TempDir dir;
+  const double k = 0.05, dt = 0.05;  // [rad/c], [c/V]
+  const int steps = int(std::ceil(60.0 * 2.0 * std::numbers::pi / k / dt));
+  const auto file = test::writeSstQuasiSteadyCase(
+      dir.path(), test::kSstPlungePitch,
+      fmt::format("{{plugin: harmonic, amplitude_m_s: 1.0, reduced_frequency: {}}}", k),
+      fmt::format("{{dt: {}, steps: {}, subiterations: 3}}", dt, steps));
+  const Workflow wf = loadWorkflow(file, test::registry());
+  CaseModels models = buildModels(wf, test::registry(), test::quietContext().log, dir.path());
+  runWorkflow(wf, models, dir.path(), test::quietContext().log);
+  const auto h = io::HistoryTable::read(dir.path() / "history.csv");
+  const auto dn = h.column("dn [g]");
+  const auto periods_10 = std::size_t(10.0 * 2.0 * std::numbers::pi / k / dt);
+  double peak = 0.0;
+  for (std::size_t n = dn.size() - periods_10; n < dn.size(); ++n)
+    peak = std::max(peak, std::abs(dn[n]));
+  const auto& qs = dynamic_cast<const QuasiSteady&>(*models.aerodynamics);
+  const ReferenceCondition& ref = wf.reference;
+  const double omega = k * ref.velocity / ref.chord;
+  const auto r = dynamics::harmonicResponse(models.structure->modes(), qs.linearize(), ref.velocity,
+                                            ref.g, 0, omega);
+  RecordProperty("dn_time", fmt::format("{:.6g}", peak));
+  RecordProperty("dn_frequency", fmt::format("{:.6g}", std::abs(r.dn)));
+  // Sampling a sine at 2 pi / (k dt) = 2513 points a period misses its peak by < 1e-6.
+  EXPECT_NEAR(peak / std::abs(r.dn), 1.0, 1e-4);
+}
+
+// sigma of the quasi-steady response through 8 realisations of 150 km: the time domain's
+// against the frequency domain's (the issue asks for 3 %). One realisation scatters by about
+// 2.5 % (dn) and 2.7 % (theta) about the mean (measured over seeds 1-7: +3.2, -0.1, -4.3, -2.1,
+// -0.1, -0.3, +2.1 % for dn), so the mean variance of 8 is good to about 1 %: 3 % is three of it.
+TEST(QuasiSteadyTurbulenceResponse, TimeDomainSigmaIsTheFrequencyDomainsWithinThreePercent) {
+  double dn_var = 0.0, theta_var = 0.0, dn_fd = 0.0, theta_fd = 0.0;
+  const int seeds = 8;
+  for (int seed = 1; seed <= seeds; ++seed) {
+    test::TempDir dir;
+    const auto file = test::writeSstQuasiSteadyCase(
+        dir.path(), test::kSstPlungePitch,
+        fmt::format("{{plugin: von_karman, sigma_m_s: 1.0, length_m: 150000, seed: {}}}", seed),
+        "{dt: 0.25, steps: 220000, subiterations: 3}");
+    const Workflow wf = loadWorkflow(file, test::registry());
+    CaseModels models = buildModels(wf, test::registry(), test::quietContext().log, dir.path());
+    runWorkflow(wf, models, dir.path(), test::quietContext().log);
+    const auto stats = writeTurbulenceResponse(
+        wf, *models.gust, models.structure->modes(),
+        {{"quasi_steady", models.aerodynamics.get(), dir.path() / "history.csv"}}, dir.path(),
+        test::quietContext().log);
+    for (const auto& s : stats) {
+      if (s.quantity == "dn [g]") {
+        dn_var += s.sigma * s.sigma / seeds;
+        dn_fd = *s.sigma_frequency_domain;
+      }
+      if (s.quantity == "theta [deg]") {
+        theta_var += s.sigma * s.sigma / seeds;
+        theta_fd = *s.sigma_frequency_domain;
+      }
+    }
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / "spectra.csv"));
+  }
+  RecordProperty("dn_sigma_ratio", fmt::format("{:.5f}", std::sqrt(dn_var) / dn_fd));
+  RecordProperty("theta_sigma_ratio", fmt::format("{:.5f}", std::sqrt(theta_var) / theta_fd));
+  EXPECT_NEAR(std::sqrt(dn_var) / dn_fd, 1.0, 0.03);
+  EXPECT_NEAR(std::sqrt(theta_var) / theta_fd, 1.0, 0.03);
+}
+
+}  // namespace
+}  // namespace gustwb
