@@ -45,9 +45,9 @@ std::string_view toString(ModeKind kind) {
   return "unknown";
 }
 
-Eigen::Vector3d GustProfile::velocityAt(double s, double y) const {
+Eigen::Vector3d GustProfile::velocityAt(double s, double y, double t) const {
   double u = 0, v = 0, w = 0;
-  const GustQuery query{{&s, 1}, {&y, 1}};
+  const GustQuery query{{&s, 1}, {&y, 1}, t};
   velocity(query, GustVelocity{{&u, 1}, {&v, 1}, {&w, 1}});
   return {u, v, w};
 }

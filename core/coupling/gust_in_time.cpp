@@ -16,13 +16,21 @@ void checkGustInTime(const GustExtent& gust, const std::string& gust_name, const
         "the gust '{}' begins at s = {:.4g} c, after the run's last step (t = {:.4g} c/V): the "
         "run never meets it (raise time.steps to at least {})",
         gust_name, gust.s_begin, t_end, std::ceil(gust.s_end < 1e300 ? gust.s_end / dt : 0.0));
-  if (!gust.continuous || !std::isfinite(gust.s_end)) return;
-  const double length = gust.s_end - gust.s_begin;  // [c]
+  if (!gust.continuous) return;
+  if (!(gust.feature_length > 0.0) && !std::isfinite(gust.s_end)) return;
+  // The shortest rise and fall the gust has (a pulse, a wavelength), or its whole length.
+  const bool whole = !(gust.feature_length > 0.0);
+  const double length = whole ? gust.s_end - gust.s_begin : gust.feature_length;  // [c]
   const double steps = length / dt;
-  const std::string what = fmt::format(
-      "the gust '{}' ({:.4g} c long, s = {:.4g} to {:.4g} c) is crossed in {:.3g} steps of dt = "
-      "{:.4g} c/V",
-      gust_name, length, gust.s_begin, gust.s_end, steps, dt);
+  const std::string what =
+      whole ? fmt::format(
+                  "the gust '{}' ({:.4g} c long, s = {:.4g} to {:.4g} c) is crossed in {:.3g} "
+                  "steps of dt = {:.4g} c/V",
+                  gust_name, length, gust.s_begin, gust.s_end, steps, dt)
+            : fmt::format(
+                  "the gust '{}' rises and falls over {:.4g} c (a pulse or its shortest "
+                  "wavelength), crossed in {:.3g} steps of dt = {:.4g} c/V",
+                  gust_name, length, steps, dt);
   if (steps < kGustStepsRefused)
     wf.time_params.fail("dt", what +
                                   ": too few to see it (its peak falls between steps); give "

@@ -161,7 +161,7 @@ void UnsteadyFlow::setGust(const GustProfile& gust, double t_next, double x_ref)
             s[f] = t_next - (x.x() - x_ref);  // gust_profile.hpp: s = t* - (x - x_ref) / c
             y[f] = x.y();
           }
-      gust.velocity(GustQuery{s, y}, GustVelocity{u, v, w});
+      gust.velocity(GustQuery{s, y, t_next}, GustVelocity{u, v, w});
       // The gust is subtracted from the face's grid velocity: G_gust = -u_g . S.
       Gg.resize(count);
       for (std::size_t f = 0; f < count; ++f)

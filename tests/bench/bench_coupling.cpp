@@ -19,7 +19,7 @@ void BM_GustBatch(benchmark::State& state) {
   std::vector<double> s(n), y(n, 0.0), u(n), v(n), w(n);
   for (std::size_t k = 0; k < n; ++k) s[k] = 30.0 * double(k) / double(n);
   for (auto _ : state) {
-    gust->velocity(GustQuery{s, y}, GustVelocity{u, v, w});
+    gust->velocity(GustQuery{s, y, 0.0}, GustVelocity{u, v, w});
     benchmark::DoNotOptimize(w.data());
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));

@@ -23,9 +23,18 @@ class GustContract : public ::testing::TestWithParam<std::string> {
     for (double v = x.s_begin - 10.0; v <= end + 10.0; v += step) s.push_back(v);
     return s;
   }
-  static std::vector<double> evaluate(const GustProfile& g, const std::vector<double>& s) {
+  // w at the reference point as it passes s = t* (a frozen gust in one batch, at t* = 0: it
+  // must not read t*; a field that is not frozen one point a time at its own t* = s).
+  static std::vector<double> evaluate(const GustProfile& g, const std::vector<double>& s,
+                                      double t = 0.0) {
     std::vector<double> y(s.size(), 0.0), u(s.size()), v(s.size()), w(s.size());
-    g.velocity(GustQuery{s, y}, GustVelocity{u, v, w});
+    if (g.extent().frozen) {
+      g.velocity(GustQuery{s, y, t}, GustVelocity{u, v, w});
+    } else {
+      for (std::size_t k = 0; k < s.size(); ++k)
+        g.velocity(GustQuery{{&s[k], 1}, {&y[k], 1}, s[k]},
+                   GustVelocity{{&u[k], 1}, {&v[k], 1}, {&w[k], 1}});
+    }
     return w;
   }
 };
@@ -86,6 +95,13 @@ TEST_P(GustContract, ContinuousWhenItSaysSo) {
   const auto w0 = evaluate(*g, s), w1 = evaluate(*g, shifted);
   for (std::size_t k = 0; k < s.size(); ++k)
     ASSERT_LT(std::abs(w1[k] - w0[k]), 1e-4 * x.peak) << "jump at s = " << s[k];
+}
+
+TEST_P(GustContract, AFrozenGustDoesNotDependOnTheTimeOfTheQuery) {
+  auto g = make();
+  if (!g->extent().frozen) GTEST_SKIP() << "declares itself not frozen in the air";
+  const auto s = samples(g->extent(), 0.29);
+  EXPECT_EQ(evaluate(*g, s, 0.0), evaluate(*g, s, 123.456));
 }
 
 TEST_P(GustContract, BatchAndPointEvaluationAgreeBitwise) {

@@ -67,7 +67,7 @@ std::vector<double> sampled(const GustProfile& g, double ds) {
   u.resize(s.size());
   v.resize(s.size());
   w.resize(s.size());
-  g.velocity({s, y}, {u, v, w});
+  g.velocity({s, y, 0.0}, {u, v, w});  // frozen: t is not read
   return w;
 }
 

@@ -24,7 +24,7 @@ namespace {
 
 double at(const GustProfile& g, double s) {
   double u = 0, v = 0, w = 0, y = 0;
-  g.velocity(GustQuery{{&s, 1}, {&y, 1}}, GustVelocity{{&u, 1}, {&v, 1}, {&w, 1}});
+  g.velocity(GustQuery{{&s, 1}, {&y, 1}, s}, GustVelocity{{&u, 1}, {&v, 1}, {&w, 1}});
   return w;
 }
 

@@ -109,8 +109,8 @@ TEST(UnsteadyFlow, PitchingCaseIsSecondOrderInTimeWithConvergedSubiterations) {
   EXPECT_LE(order, 2.2);
 }
 
-// The indicial lift of a step in angle of attack at M 0.5 (a uniform gust over the whole field
-// from t = 0, w = 0.01 V), against linear compressible theory:
+// The indicial lift of a step in angle of attack at M 0.5 (the indicial_step gust: w = 0.01 V
+// over the whole field from t = 0+), against linear compressible theory:
 //  - at t = 0+ the lift is impulsive, CL = 4 alpha / M (piston theory; Lomax, Heaslet, Fuller and
 //    Sluder, NACA Report 1077, 1952), and falls at once; the first step of dt = 0.05 averages the
 //    fall (0.90 of it measured), so the test asks for 0.8-1.0 of 4 alpha / M there;
@@ -123,9 +123,8 @@ TEST(UnsteadyFlow, PitchingCaseIsSecondOrderInTimeWithConvergedSubiterations) {
 //    still lowers the lift below the circulatory curve (0.815 against 0.848 measured): 5 %.
 TEST(UnsteadyFlow, AStepInAngleOfAttackAtMach05BuildsLiftLikeTheCompressibleWagnerFunction) {
   const double w = 0.01, mach = 0.5, beta2 = 1.0 - mach * mach;
-  const double V = test::sstReference().velocity;
   auto gust = test::makePlugin<GustProfile>(
-      "sharp_edged", fmt::format("amplitude_m_s: {}\nstart_chords: 1000\n", w * V));
+      "indicial_step", fmt::format("alpha_deg: {:.17g}\n", std::atan(w) * 180.0 / M_PI));
   auto steady = steadyNaca(mach, w);
   const double cl_steady = lift(*steady, w);
   auto solver = steadyNaca(mach, 0.0);

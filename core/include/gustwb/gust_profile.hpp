@@ -6,9 +6,10 @@
 //   s = t* - (x - x_ref) / c      [chords]
 //
 // the distance the aircraft has flown since t = 0, less the point's distance aft of the
-// reference point (at the reference point s = t*). A profile maps (s, y) to a velocity; it
-// never sees t or x itself, which makes "frozen" a property of the interface. Evaluation is
-// batched: one call for many points.
+// reference point (at the reference point s = t*). A frozen profile maps (s, y) to a velocity
+// and never looks at t. A field that is not frozen in the air (an indicial step in angle of
+// attack everywhere at once) says so in its extent and reads the query's t* as well. Evaluation
+// is batched: one call for many points at one time.
 #pragma once
 
 #include <functional>
@@ -26,6 +27,7 @@ namespace gustwb {
 struct GustQuery {
   std::span<const double> s;  // [c], as above
   std::span<const double> y;  // spanwise position [c]; the same size as s
+  double t;                   // t* of every point [c/V] (only a field that is not frozen reads it)
 };
 
 struct GustVelocity {
@@ -37,6 +39,13 @@ struct GustExtent {
   double s_end = std::numeric_limits<double>::infinity();  // and for s > s_end [c]
   double peak = 0.0;                                       // the largest |w| it reaches [V_inf]
   bool continuous = true;  // continuous in s (1-cos, harmonic) or not (sharp-edged)
+  // The shortest distance over which the gust rises and falls [c], for the check that the time
+  // step resolves it: a 1-cos pulse's 2 H, a harmonic's wavelength, a turbulence's shortest
+  // wavelength; 0: s_end - s_begin.
+  double feature_length = 0.0;
+  // Frozen in the air: a function of s alone. Not frozen: of the query's t* too (then the
+  // extent is of s = t* at the reference point).
+  bool frozen = true;
 };
 
 // What a stochastic gust (continuous turbulence) draws its realisations from, so that the
@@ -63,8 +72,10 @@ class GUSTWB_API GustProfile : public PluginObject {
   // A stochastic gust's spectrum; a discrete gust has none.
   virtual std::optional<GustSpectrum> spectrum() const { return std::nullopt; }
 
-  // One point, for callers that need one value [V_inf].
-  Eigen::Vector3d velocityAt(double s, double y = 0.0) const;
+  // One point, for callers that need one value [V_inf]: the reference point at t* = s (or
+  // another point's s at t*, for a field that is not frozen).
+  Eigen::Vector3d velocityAt(double s, double y = 0.0) const { return velocityAt(s, y, s); }
+  Eigen::Vector3d velocityAt(double s, double y, double t) const;
 };
 
 }  // namespace gustwb

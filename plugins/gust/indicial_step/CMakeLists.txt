@@ -1,0 +1,1 @@
+gustwb_add_plugin(gust indicial_step SOURCES indicial_step.cpp)
