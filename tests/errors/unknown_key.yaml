@@ -1,5 +1,5 @@
 # A misspelt plugin parameter: rejected with a suggestion and the list of keys.
-# expect: {file}:21:3: error: gust.amplitud_m_s: unknown key; did you mean 'amplitude_m_s'? (gust plugin 'one_minus_cosine' takes: amplitude_m_s, gradient_chords, start_chords, sense)
+# expect: {file}:21:3: error: gust.amplitud_m_s: unknown key; did you mean 'amplitude_m_s'? (gust plugin 'one_minus_cosine' takes: amplitude_m_s, gradient_chords, start_chords, sense, pulses, spacing_chords)
 # expect: {file}:20:3: error: gust.amplitude_m_s: missing required key: a real number > 0 [m/s] (Design gust velocity W0 (Eq. 10); the peak of the profile), for gust plugin 'one_minus_cosine'
 case: error_case
 reference:
