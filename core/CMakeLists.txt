@@ -88,7 +88,9 @@ add_library(gustwb_core SHARED
   dynamics/history_damping.cpp
   dynamics/welch_psd.cpp
   dynamics/frequency_response.cpp
+  dynamics/pratt_walker.cpp
   aero/quasi_steady.cpp
+  aero/indicial_strip.cpp
   aero/cfd_model.cpp
   aero/builtins.cpp
   case/workflow.cpp

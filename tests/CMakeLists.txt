@@ -99,7 +99,8 @@ add_executable(verification_tests
   verification/plate_modes_test.cpp
   verification/plate_deformation_test.cpp
   verification/cs25_gust_test.cpp
-  verification/continuous_turbulence_test.cpp)
+  verification/continuous_turbulence_test.cpp
+  verification/indicial_strip_test.cpp)
 target_include_directories(verification_tests PRIVATE
                            ${PROJECT_SOURCE_DIR}/plugins/gust/von_karman)
 target_link_libraries(verification_tests PRIVATE gustwb_test_support gustwb_plate_fe

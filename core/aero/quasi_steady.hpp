@@ -15,7 +15,7 @@
 
 namespace gustwb {
 
-class QuasiSteady final : public AerodynamicModel {
+class QuasiSteady final : public AerodynamicModel, public dynamics::LinearAerodynamics {
  public:
   static ParamSchema schema();
   QuasiSteady(const ParamSet& params, const PluginContext& context);
@@ -30,6 +30,9 @@ class QuasiSteady final : public AerodynamicModel {
   // The loads as linear functions of q, q' and w_g (frequency_response.hpp), after bind: the
   // same model, for the frequency domain.
   dynamics::LinearLoads linearize() const;
+  dynamics::HarmonicLoads harmonicLoads(double omega) const override {
+    return dynamics::atFrequency(linearize(), omega);
+  }
 
  private:
   ReferenceCondition reference_;

@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "aero/quasi_steady.hpp"
 #include "dynamics/frequency_response.hpp"
 #include "dynamics/welch_psd.hpp"
 #include "gustwb/error.hpp"
@@ -124,16 +123,19 @@ std::vector<TurbulenceStatistic> writeTurbulenceResponse(
     if (run.aerodynamics)
       for (const auto& name : run.aerodynamics->extraLoadNames())
         present.push_back({name, Quantity::Kind::Extra});
-    // The frequency domain, for a model whose loads are linear with no lag.
-    const auto* quasi_steady = dynamic_cast<const QuasiSteady*>(run.aerodynamics);
+    // The frequency domain, for a model whose loads are linear in the motion and the gust.
+    const auto* linear = dynamic_cast<const dynamics::LinearAerodynamics*>(run.aerodynamics);
+    auto responseAt = [&](double omega) {
+      return dynamics::harmonicResponse(modes, linear->harmonicLoads(omega), V, ref.g, plunge,
+                                        omega);
+    };
     std::vector<double> omegas;
     std::vector<dynamics::HarmonicResponse> responses;
-    if (quasi_steady) {
-      const dynamics::LinearLoads L = quasi_steady->linearize();
+    if (linear) {
       const double w0 = spectrum->k_min * V / c, w1 = spectrum->k_max * V / c;
       for (int k = 0; k < kFrequencyPoints; ++k) {
         omegas.push_back(w0 * std::pow(w1 / w0, double(k) / double(kFrequencyPoints - 1)));
-        responses.push_back(dynamics::harmonicResponse(modes, L, V, ref.g, plunge, omegas.back()));
+        responses.push_back(responseAt(omegas.back()));
       }
     }
     // w_g first, against the spectrum.
@@ -193,12 +195,11 @@ std::vector<TurbulenceStatistic> writeTurbulenceResponse(
         s.N0_frequency_domain = m0 > 0.0 ? std::sqrt(m2 / m0) / (2.0 * std::numbers::pi) : 0.0;
         if (psd.frequency == frequencies) {
           std::vector<double> fd(frequencies.size(), 0.0);
-          const dynamics::LinearLoads L = quasi_steady->linearize();
           for (std::size_t m = 0; m < fd.size(); ++m) {
             const double omega = 2.0 * std::numbers::pi * frequencies[m];
             const double k = omega * c / V;
             if (k < spectrum->k_min || k > spectrum->k_max) continue;
-            const auto r = dynamics::harmonicResponse(modes, L, V, ref.g, plunge, omega);
+            const auto r = responseAt(omega);
             fd[m] = std::norm(transfer(y, r, pitch)) * 2.0 * std::numbers::pi * Phi_omega(omega);
           }
           psd_columns.push_back(
