@@ -129,7 +129,7 @@ set(shipped_workflows
   sst_quasi_steady_1mcos
   sst_quasi_steady_1mcos_pitch
   sst_quasi_steady_harmonic
-  sst_quasi_steady_gust_sweep
+  sst_cs25_sweep
   sst_continuous_turbulence
   sst_plate_modes)
 foreach(wf IN LISTS shipped_workflows)
@@ -330,14 +330,31 @@ set_tests_properties(coupled.wing_gust_3d_flexible.q2 PROPERTIES
 # the cases puts it at 3.0897; 3.085-3.095 is that and the fit's error, 1e-6 in damping).
 # Its 7 scan cases and 5 golden-section ones: the critical gradient bracketed in [77.08, 81.50] m
 # about the scan's 80 m (peak dn 1.4948 g), the rows in run order.
-add_test(NAME workflow.files.sst_quasi_steady_gust_sweep
+add_test(NAME workflow.files.sst_cs25_sweep
          COMMAND ${CMAKE_COMMAND} -E cat
-                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_gust_sweep/sweep.csv
-                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_gust_sweep/gustwb.log
-                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_quasi_steady_gust_sweep/plots/sweep_peak.png)
-set_tests_properties(workflow.files.sst_quasi_steady_gust_sweep PROPERTIES
-  DEPENDS workflow.run.sst_quasi_steady_gust_sweep
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/sweep.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/gustwb.log
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/plots/sweep_peak.png)
+set_tests_properties(workflow.files.sst_cs25_sweep PROPERTIES
+  DEPENDS workflow.run.sst_cs25_sweep
   PASS_REGULAR_EXPRESSION "case,gust.gradient_m,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]]\ncase_01,9,[0-9.]+,[-0-9.]+,[0-9.]+\n.*case_07,107,[0-9.]+,.*case_12,81[.]50[0-9]*,.*refined: the largest peak [|]dn [[]g[]][|] = 1[.]494[0-9]* at gust[.]gradient_m = 80, bracketed in [[]77[.]08[0-9]*, 81[.]50[0-9]*[]]")
+# The confirmation stage of the CS-25 sweep: the indicial strip model at the critical 80 m and
+# the scan's 60 and 107 m, its peaks against the quasi-steady search's (the strip model's lift
+# lag, stretched by beta^2 = 0.19 at M 0.9, takes 17-31 % off, the most off the shorter gusts).
+add_test(NAME workflow.files.sst_cs25_sweep.confirm
+         COMMAND ${CMAKE_COMMAND} -E cat
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/confirm.csv)
+set_tests_properties(workflow.files.sst_cs25_sweep.confirm PROPERTIES
+  DEPENDS workflow.run.sst_cs25_sweep
+  PASS_REGULAR_EXPRESSION "case,model,gust.gradient_m,peak [|]dn [[]g[]][|] search,peak [|]dn [[]g[]][|] confirmed,ratio\nconfirm_1,indicial_strip,60,1[.]362[0-9]*,0[.]943[0-9]*,0[.]692[0-9]*\nconfirm_2,indicial_strip,80,1[.]494[0-9]*,1[.]079[0-9]*,0[.]722[0-9]*\nconfirm_3,indicial_strip,107,1[.]404[0-9]*,1[.]161[0-9]*,0[.]826[0-9]*\n")
+# The ladder of fidelity on the 2D free plunge (issue 19): the flow solver's peak dn and each
+# model's against it (measured: cfd 1.672 g, quasi-steady 1.076 of it, the strip model 0.952).
+add_test(NAME workflow.files.naca0012_free_plunge_1mcos.ladder
+         COMMAND ${CMAKE_COMMAND} -E cat
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_free_plunge_1mcos/gustwb.log)
+set_tests_properties(workflow.files.naca0012_free_plunge_1mcos.ladder PROPERTIES
+  DEPENDS workflow.run.naca0012_free_plunge_1mcos
+  PASS_REGULAR_EXPRESSION "peak dn by model: cfd 1[.]6[6-8][0-9]* g[^\n]*\n[^\n]*quasi_steady 1[.]80?[0-9]* g at t = [0-9.]+ c/V: 1[.]0[6-9][0-9]* of cfd's\n[^\n]*indicial_strip 1[.]59[0-9]* g at t = [0-9.]+ c/V: 0[.]9[4-6][0-9]* of cfd's")
 # Continuous turbulence (issue 19): the shipped workflow writes its statistics with the
 # frequency domain's beside them, the spectra and their plots. Seed 1 of this record lies +3.2 %
 # (dn) from the frequency domain, within one realisation's scatter (the verification test

@@ -1,13 +1,15 @@
 # A NACA 0012 section free in plunge with the mass ratio of the paper's SST (1950 kg on
 # 10.12 m^2 of a 2.754 m chord at 9000 m: mu = m / (rho S c) = 150), at M 0.5, flying into the
 # paper's one-minus-cosine gust (15.24 m/s, H = 12.5 chords, Eq. 10). Direct coupling (the flow
-# solver and Eq. 6 subiterated together, Eqs. 2 and 6) and then the quasi-steady model (Eqs. 7-8)
-# on the same case: history.csv and history_quasi_steady.csv side by side.
+# solver and Eq. 6 subiterated together, Eqs. 2 and 6), then the quasi-steady model (Eqs. 7-8)
+# and the indicial strip model (Wagner's and Kuessner's functions) on the same case, a ladder of
+# fidelity: history.csv, history_quasi_steady.csv and history_indicial_strip.csv side by side,
+# the log's last lines each model's peak against the flow solver's.
 #
 #   gustwb run workflows/naca0012_free_plunge_1mcos.yaml
 #
-# The quasi-steady lift slope is Prandtl-Glauert's, 2 pi / sqrt(1 - 0.5^2) = 7.255 /rad; the
-# direct coupling has the lift lag the quasi-steady model leaves out.
+# The models' lift slope is Prandtl-Glauert's, 2 pi / sqrt(1 - 0.5^2) = 7.255 /rad; the direct
+# coupling has the lift lag the quasi-steady model leaves out and the strip model puts back.
 case: naca0012_free_plunge_1mcos
 reference:
   mach: 0.5
@@ -29,9 +31,13 @@ aerodynamics:
   multigrid_levels: 4
   residual_drop: 6               # enough for a start (alpha 0 is slow past 7)
 compare_with:
-  model: quasi_steady
-  cl_alpha_per_rad: 7.255
-  cl_0: 0.0
+  - model: quasi_steady
+    cl_alpha_per_rad: 7.255
+    cl_0: 0.0
+  - model: indicial_strip
+    cl_alpha_per_rad: 7.255
+    cl_0: 0.0
+    leading_edge_x_m: 0.0          # the section's leading edge (the moment point is its quarter chord)
 structure:
   plugin: rigid_plunge
   mass_kg: 1950

@@ -41,6 +41,7 @@ class IndicialStrip final : public AerodynamicModel, public dynamics::LinearAero
   std::string saveState() const override;
   void restoreState(const std::string& bytes) override;
 
+  double liftSlope() const override { return cl_alpha_; }
   dynamics::HarmonicLoads harmonicLoads(double omega) const override;
 
  private:

@@ -30,6 +30,7 @@ class QuasiSteady final : public AerodynamicModel, public dynamics::LinearAerody
   // The loads as linear functions of q, q' and w_g (frequency_response.hpp), after bind: the
   // same model, for the frequency domain.
   dynamics::LinearLoads linearize() const;
+  double liftSlope() const override { return cl_alpha_; }
   dynamics::HarmonicLoads harmonicLoads(double omega) const override {
     return dynamics::atFrequency(linearize(), omega);
   }

@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdlib>
@@ -21,6 +22,8 @@
 #include "case/workflow.hpp"
 #include "coupling/coupled_run.hpp"
 #include "coupling/turbulence_response.hpp"
+#include "dynamics/frequency_response.hpp"
+#include "dynamics/pratt_walker.hpp"
 #include "io/atomic_file.hpp"
 #include "io/byte_stream.hpp"
 #include "io/checkpoint.hpp"
@@ -85,6 +88,30 @@ extern "C" void onStopSignal(int) {
   if (const int fd = g_log_fd.load(); fd >= 0 && ::write(fd, kMessage, sizeof kMessage - 1) < 0) {
   }
   std::_Exit(kExitSignal);
+}
+
+// The Pratt-Walker gust load factor of the case (dynamics/pratt_walker.hpp), beside the run's
+// own: for an aircraft with a plunge mode, a linear aerodynamic model (its CL_alpha) and a
+// discrete gust frozen in the air (its peak as U). The formula is for a plunging aircraft in a
+// 1-cos gust of H = 12.5 c; for other cases it is an order of magnitude.
+void prattWalkerCheck(const Workflow& wf, const CaseModels& models,
+                      const std::shared_ptr<spdlog::logger>& log) {
+  const auto* linear = dynamic_cast<const dynamics::LinearAerodynamics*>(models.aerodynamics.get());
+  if (!linear || models.gust->spectrum() || !wf.gust.entry) return;
+  const GustExtent gust = models.gust->extent();
+  if (!gust.frozen || !(gust.peak > 0.0)) return;
+  const std::vector<Mode> modes = models.structure->modes();
+  const auto plunge = std::find_if(modes.begin(), modes.end(),
+                                   [](const Mode& m) { return m.kind == ModeKind::Plunge; });
+  if (plunge == modes.end()) return;
+  const ReferenceCondition& r = wf.reference;
+  const auto p =
+      dynamics::prattWalker(plunge->generalized_mass, r.density, r.chord, r.area,
+                            linear->liftSlope(), gust.peak * r.velocity, r.velocity, r.g);
+  log->info(
+      "Pratt-Walker check (a plunging aircraft, 1-cos gust of H = 12.5 c, U = {:.4g} m/s): "
+      "mu_g = {:.4g}, K_g = {:.4f}, dn = {:.5g} g",
+      gust.peak * r.velocity, p.mu_g, p.K_g, p.dn);
 }
 
 }  // namespace
@@ -168,6 +195,7 @@ int run(const RunOptions& options) {
     control.checkpoints = true;
     // One run of the case with an aerodynamic model; 0 when it went through, else the exit
     // status it stopped with.
+    std::vector<std::pair<std::string, RunSummary>> ladder;  // each model's run, in order
     auto runWith = [&](AerodynamicModel& aero, const std::string& suffix, const RunControl& how) {
       const std::filesystem::path history =
           dir / (suffix.empty() ? std::string(kHistoryFile) : "history_" + suffix + ".csv");
@@ -202,26 +230,40 @@ int run(const RunOptions& options) {
       }
       log->info("done: {} steps in {:.3f} s; peak dn = {:.5g} g at t = {:.4g} c/V", summary.steps,
                 summary.wall_seconds, summary.peak_dn, summary.peak_dn_time);
+      ladder.emplace_back(suffix.empty() ? wf.aerodynamics.entry->name : suffix, summary);
       log->info("wrote {}", history.string());
       return kExitOk;
     };
     if (const int status = runWith(*models.aerodynamics, "", control); status != kExitOk)
       return status;
-    if (models.comparison) {
-      const std::string name = wf.comparison.entry->name;
+    for (std::size_t k = 0; k < models.comparisons.size(); ++k) {
+      const std::string name = wf.comparisons[k].entry->name;
       log->info("the same case with aerodynamics model '{}' (compare_with)", name);
       RunControl comparison;
       comparison.stop = &g_stop;
-      if (const int status = runWith(*models.comparison, name, comparison); status != kExitOk)
+      if (const int status = runWith(*models.comparisons[k], name, comparison); status != kExitOk)
         return status;
+    }
+    prattWalkerCheck(wf, models, log);
+    if (ladder.size() > 1) {
+      // The ladder of fidelity: each compared model's peak against the main model's.
+      const RunSummary& first = ladder.front().second;
+      log->info("peak dn by model: {} {:.5g} g at t = {:.4g} c/V", ladder.front().first,
+                first.peak_dn, first.peak_dn_time);
+      for (std::size_t k = 1; k < ladder.size(); ++k) {
+        const RunSummary& r = ladder[k].second;
+        log->info("  {} {:.5g} g at t = {:.4g} c/V: {:.4f} of {}'s", ladder[k].first, r.peak_dn,
+                  r.peak_dn_time, first.peak_dn != 0.0 ? r.peak_dn / first.peak_dn : 0.0,
+                  ladder.front().first);
+      }
     }
     if (models.gust->spectrum()) {
       // Continuous turbulence: the statistics of each run, and the frequency domain's.
       std::vector<TurbulenceRun> runs = {
           {wf.aerodynamics.entry->name, models.aerodynamics.get(), dir / kHistoryFile}};
-      if (models.comparison)
-        runs.push_back({wf.comparison.entry->name, models.comparison.get(),
-                        dir / ("history_" + wf.comparison.entry->name + ".csv")});
+      for (std::size_t k = 0; k < models.comparisons.size(); ++k)
+        runs.push_back({wf.comparisons[k].entry->name, models.comparisons[k].get(),
+                        dir / ("history_" + wf.comparisons[k].entry->name + ".csv")});
       writeTurbulenceResponse(wf, *models.gust, models.structure->modes(), runs, dir, log);
       log->info("wrote {} and {}", (dir / "turbulence.csv").string(),
                 (dir / "spectra.csv").string());

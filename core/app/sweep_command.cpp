@@ -5,6 +5,7 @@
 // workflow is checked before the first runs. `--resume RUN_DIR` continues a stopped sweep: the
 // cases in sweep.csv are done, the next one resumes from its checkpoint (or starts), the rest
 // run.
+#include <algorithm>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -34,6 +35,83 @@ std::size_t casesDone(const std::filesystem::path& table) {
   return lines > 0 ? lines - 1 : 0;
 }
 
+// The confirmation stage (SweepSettings::confirm): the critical value and confirm_neighbours
+// of the scan's values (sweep.values) either side of it, in increasing order, run again with each confirming
+// model in place of the workflow's aerodynamics, into RUN_DIR/confirm_<n>/; RUN_DIR/confirm.csv
+// (rewritten after each) puts their peaks beside the search's. A resumed sweep takes the rows
+// of confirm.csv as done.
+int confirmCritical(const RunOptions& options, const Workflow& wf,
+                    const std::vector<SweepRow>& rows, std::size_t critical,
+                    const std::filesystem::path& dir, const std::shared_ptr<spdlog::logger>& log) {
+  const SweepSettings& sweep = wf.sweep;
+  // The critical row, and the scan's rows (not the refinement's) either side of its value.
+  std::vector<const SweepRow*> scan;
+  for (std::size_t k = 0; k < sweep.values.size() && k < rows.size(); ++k)
+    if (k != critical) scan.push_back(&rows[k]);
+  std::stable_sort(scan.begin(), scan.end(),
+                   [](const SweepRow* a, const SweepRow* b) { return a->value < b->value; });
+  const auto n = std::size_t(sweep.confirm_neighbours);
+  std::vector<const SweepRow*> below, above;
+  for (const SweepRow* r : scan)
+    (r->value < rows[critical].value ? below : above).push_back(r);
+  std::vector<const SweepRow*> sorted(below.end() - std::ptrdiff_t(std::min(n, below.size())),
+                                      below.end());
+  sorted.push_back(&rows[critical]);
+  sorted.insert(sorted.end(), above.begin(),
+                above.begin() + std::ptrdiff_t(std::min(n, above.size())));
+  const std::size_t first = 0, last = sorted.size() - 1;
+  const std::size_t total = sweep.confirm.size() * sorted.size();
+  const std::size_t done = options.resume ? casesDone(dir / "confirm.csv") : 0;
+  std::string table = fmt::format("case,model,{},peak |{}| search,peak |{}| confirmed,ratio\n",
+                                  sweep.key, sweep.monitor, sweep.monitor);
+  std::size_t k = 0;
+  log->info("confirming the critical {} = {:.9g} and {} value(s) either side with {} model(s)",
+            sweep.key, rows[critical].value, n, sweep.confirm.size());
+  for (const PluginSelection& model : sweep.confirm)
+    for (std::size_t i = first; i <= last; ++i, ++k) {
+      const double value = sorted[i]->value;
+      const int digits = int(std::to_string(total).size());
+      const std::string name = fmt::format("confirm_{:0{}d}", k + 1, digits);
+      const std::filesystem::path case_dir = dir / name;
+      if (k >= done) {
+        log->info("confirmation {} of {}: {} = {:.9g} with aerodynamics '{}', into {}", k + 1,
+                  total, sweep.key, value, model.entry->name, case_dir.string());
+        RunOptions one;
+        one.workflow = options.workflow;
+        one.overrides = options.overrides;
+        one.overrides.push_back(overrideOf(sweep, value));
+        one.overrides.push_back("aerodynamics=" + flowYaml(model, "model"));
+        one.sweep_case = true;
+        if (k == done && options.resume &&
+            std::filesystem::exists(case_dir / kResolvedWorkflowFile))
+          one.resume = case_dir;
+        else {
+          one.output = case_dir;
+          one.force = true;
+        }
+        if (const int status = run(one); status != kExitOk) {
+          log->error(
+              "the sweep stopped in confirmation {} ({} = {:.9g}, '{}', exit {}); `gustwb run {} "
+              "--resume {}` continues it",
+              k + 1, sweep.key, value, model.entry->name, status, options.workflow.string(),
+              dir.string());
+          return status;
+        }
+      }
+      const SweepRow confirmed = summarizeSweepCase(sweep, value, case_dir);
+      const double ratio = sorted[i]->peak > 0.0 ? confirmed.peak / sorted[i]->peak : 0.0;
+      table += fmt::format("{},{},{:.9g},{:.9g},{:.9g},{:.6g}\n", name, model.entry->name, value,
+                           sorted[i]->peak, confirmed.peak, ratio);
+      log->info("  {} = {:.6g}: peak |{}| {:.6g} with '{}' against {:.6g} searched (ratio {:.4f})",
+                sweep.key, value, sweep.monitor, confirmed.peak, model.entry->name, sorted[i]->peak,
+                ratio);
+      if (k >= done) io::writeFileAtomically(dir / "confirm.csv", table, "the confirmation table");
+    }
+  io::writeFileAtomically(dir / "confirm.csv", table, "the confirmation table");
+  log->info("wrote {}", (dir / "confirm.csv").string());
+  return kExitOk;
+}
+
 }  // namespace
 
 int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& registry) {
@@ -51,6 +129,21 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
       for (const auto& d : e.diagnostics())
         said.push_back(fmt::format("sweep case {} of {} ({}): {}", k + 1, sweep.values.size(),
                                    overrideOf(sweep, sweep.values[k]), d));
+      throw Error(said);
+    }
+  }
+  // And each confirming model as its cases will be given it.
+  for (std::size_t m = 0; m < sweep.confirm.size() && !sweep.values.empty(); ++m) {
+    std::vector<std::string> overrides = options.overrides;
+    overrides.push_back(overrideOf(sweep, sweep.values.front()));
+    overrides.push_back("aerodynamics=" + flowYaml(sweep.confirm[m], "model"));
+    try {
+      loadWorkflow(options.workflow, registry, overrides);
+    } catch (const Error& e) {
+      std::vector<std::string> said;
+      for (const auto& d : e.diagnostics())
+        said.push_back(fmt::format("sweep.confirm_with[{}] ('{}') as a case's aerodynamics: {}",
+                                   m + 1, sweep.confirm[m].entry->name, d));
       throw Error(said);
     }
   }
@@ -167,6 +260,10 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
       log->info("the damping of '{}' does not go from positive to negative between cases",
                 sweep.damping_column);
   }
+  if (!sweep.confirm.empty())
+    if (const int status = confirmCritical(options, wf, rows, critical, dir, log);
+        status != kExitOk)
+      return status;
   render::RunRenderer renderer(wf, dir, log, std::nullopt);
   renderer.drawSweep(sweep, rows);
   renderer.report();

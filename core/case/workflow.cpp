@@ -127,7 +127,8 @@ ParamSchema sweepSchema() {
   s.string("damping_column")
       .optional()
       .doc(
-          "A history column whose least damped mode's frequency and damping ratio each case reports "
+          "A history column whose least damped mode's frequency and damping ratio each case "
+          "reports "
           "(matrix pencil), and where the damping changes sign between cases (flutter)");
   s.real("damping_from_chords")
       .unit("c/V")
@@ -143,6 +144,16 @@ ParamSchema sweepSchema() {
           "Golden-section cases after the scan, inside the bracket of its largest peak and the "
           "neighbouring values (which must then increase): the critical value found, not "
           "gridded");
+  s.integer("confirm_neighbours")
+      .unit("-")
+      .byDefault(1)
+      .atLeast(0)
+      .atMost(5)
+      .doc(
+          "With confirm_with (one aerodynamics section, or a list: the models that confirm), the "
+          "critical case and this many of the sweep's values either side of it run again with "
+          "each, into RUN_DIR/confirm_<n>/; RUN_DIR/confirm.csv has their peaks against the "
+          "search's");
   return s;
 }
 
@@ -152,17 +163,18 @@ const std::vector<std::string> kTopKeys = {"case",         "reference", "geometr
                                            "compare_with", "structure", "gust",     "time",
                                            "output",       "plugins",   "sweep"};
 
-PluginSelection selectPlugin(const io::YamlNode& root, const std::string& section,
-                             const std::string& key, PluginKind kind,
-                             const PluginRegistry& registry, const std::filesystem::path& base_dir,
-                             Diagnostics& diagnostics, bool optional = false) {
+// The plugin a section names (node: the section, or nullptr when absent from parent).
+PluginSelection selectPluginAt(const io::YamlNode* node, const io::YamlNode& parent,
+                               const std::string& section, const std::string& key, PluginKind kind,
+                               const PluginRegistry& registry,
+                               const std::filesystem::path& base_dir, Diagnostics& diagnostics,
+                               bool optional) {
   PluginSelection selection;
-  const io::YamlNode* node = root.find(section);
   const std::string kind_name(toString(kind));
   if (!node && optional) return selection;
   if (!node) {
     diagnostics.error(
-        root.where, section,
+        parent.where, section,
         "missing required section (" + key + ": one of " + joinNames(registry.names(kind)) + ")");
     return selection;
   }
@@ -196,6 +208,50 @@ PluginSelection selectPlugin(const io::YamlNode& root, const std::string& sectio
       validateSection(selection.entry->schema, node, SectionRef{section, owner, node->where},
                       base_dir, diagnostics, {key}, pluginLookup(registry));
   return selection;
+}
+
+PluginSelection selectPlugin(const io::YamlNode& root, const std::string& section,
+                             const std::string& key, PluginKind kind,
+                             const PluginRegistry& registry, const std::filesystem::path& base_dir,
+                             Diagnostics& diagnostics, bool optional = false) {
+  return selectPluginAt(root.find(section), root, section, key, kind, registry, base_dir,
+                        diagnostics, optional);
+}
+
+// parent.key (compare_with, sweep.confirm_with): one aerodynamic model (a mapping) or several
+// (a list of them), each run through the same case: a ladder of fidelity in one run directory.
+// A model once: its history is history_<model>.csv. label: the key's path in messages.
+std::vector<PluginSelection> selectModels(const io::YamlNode& parent, const std::string& key,
+                                          const std::string& label, const PluginRegistry& registry,
+                                          const std::filesystem::path& base_dir,
+                                          Diagnostics& diagnostics) {
+  std::vector<PluginSelection> out;
+  const io::YamlNode* node = parent.find(key);
+  if (!node) return out;
+  if (node->kind != io::YamlNode::Kind::Sequence) {
+    out.push_back(selectPluginAt(node, parent, label, "model", PluginKind::Aerodynamics, registry,
+                                 base_dir, diagnostics, false));
+    return out;
+  }
+  if (node->items.empty())
+    diagnostics.error(node->where, label,
+                      "expected one aerodynamic model or a list of them, found an empty list");
+  for (std::size_t k = 0; k < node->items.size(); ++k)
+    out.push_back(selectPluginAt(&node->items[k], parent, fmt::format("{}[{}]", label, k + 1),
+                                 "model", PluginKind::Aerodynamics, registry, base_dir, diagnostics,
+                                 false));
+  for (std::size_t k = 0; k < out.size(); ++k)
+    for (std::size_t j = 0; j < k; ++j)
+      if (out[k].entry && out[j].entry && out[k].entry == out[j].entry) {
+        const io::YamlNode& item = node->items[k];
+        const io::YamlNode* name = item.find("model");
+        diagnostics.error(name ? name->where : item.where,
+                          fmt::format("{}[{}].model", label, k + 1),
+                          fmt::format("expected each model once (its history is history_{}.csv), "
+                                      "found '{}' again (it is {}[{}] too)",
+                                      out[k].entry->name, out[k].entry->name, label, j + 1));
+      }
+  return out;
 }
 
 std::vector<std::filesystem::path> pluginPaths(const io::YamlNode& root,
@@ -378,8 +434,16 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
   wf.geometry = readGeometry(root.find("geometry"), base_dir, diagnostics);
   wf.time_params = section("time", timeSchema());
   wf.output_params = section("output", outputSchema());
-  if (root.find("sweep")) {
-    wf.sweep_params = section("sweep", sweepSchema());
+  if (const io::YamlNode* sweep_node = root.find("sweep")) {
+    wf.sweep_params =
+        validateSection(sweepSchema(), sweep_node, SectionRef{"sweep", "", sweep_node->where},
+                        base_dir, diagnostics, {"confirm_with"});
+    if (sweep_node->isMap())
+      wf.sweep.confirm = selectModels(*sweep_node, "confirm_with", "sweep.confirm_with", registry,
+                                      base_dir, diagnostics);
+    wf.sweep.confirm_neighbours = wf.sweep_params.has("confirm_neighbours")
+                                      ? wf.sweep_params.integer("confirm_neighbours")
+                                      : 1;
     if (wf.sweep_params.has("key")) {
       wf.sweep.present = true;
       wf.sweep.key = wf.sweep_params.string("key");
@@ -412,10 +476,10 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
 
   wf.aerodynamics = selectPlugin(root, "aerodynamics", "model", PluginKind::Aerodynamics, registry,
                                  base_dir, diagnostics);
-  // A second aerodynamic model run through the same case after the first (quasi-steady against
-  // direct coupling, say), its history beside the first one's.
-  wf.comparison = selectPlugin(root, "compare_with", "model", PluginKind::Aerodynamics, registry,
-                               base_dir, diagnostics, true);
+  // Other aerodynamic models run through the same case after the first (quasi-steady and the
+  // strip model against direct coupling, say), their histories beside the first one's.
+  wf.comparisons =
+      selectModels(root, "compare_with", "compare_with", registry, base_dir, diagnostics);
   // Without a structure the aircraft is held fixed; without a gust the air is still.
   wf.structure = selectPlugin(root, "structure", "plugin", PluginKind::Structure, registry,
                               base_dir, diagnostics, true);
@@ -465,23 +529,39 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
 
 namespace {
 
+// item: as an item of the list `name` (its first line "  - "), for a list of sections.
 void writeSection(std::ostringstream& out, const std::string& name, const ParamSchema& schema,
                   const ParamSet& params, const std::string& selector_key = "",
-                  const std::string& selector_value = "") {
-  out << name << ":\n";
-  if (!selector_key.empty()) out << "  " << selector_key << ": " << selector_value << "\n";
+                  const std::string& selector_value = "", bool item = false) {
+  const char* indent = item ? "    " : "  ";
+  bool first = true;
+  // The first line of an item opens it with "- ".
+  auto lead = [&] {
+    const char* l = item && first ? "  - " : indent;
+    first = false;
+    return l;
+  };
+  if (!item) out << name << ":\n";
+  if (!selector_key.empty()) out << lead() << selector_key << ": " << selector_value << "\n";
   for (const auto& spec : schema.specs()) {
     if (!params.has(spec.name())) continue;
     const std::string value = formatValue(params.value(spec.name()));
     std::string comment = spec.unit().empty() || spec.unit() == "-" ? "" : "[" + spec.unit() + "]";
     if (params.isDefault(spec.name())) comment += comment.empty() ? "default" : ", default";
-    out << "  " << spec.name() << ": " << value;
+    out << lead() << spec.name() << ": " << value;
     if (!comment.empty()) out << "  # " << comment;
     out << "\n";
   }
 }
 
 }  // namespace
+
+std::string flowYaml(const PluginSelection& selection, const std::string& selector_key) {
+  std::string out = "{" + selector_key + ": " + (selection.entry ? selection.entry->name : "");
+  for (const auto& e : selection.params.entries())
+    out += ", " + e.name + ": " + formatValue(e.value);
+  return out + "}";
+}
 
 std::string resolvedYaml(const Workflow& wf) {
   std::ostringstream out;
@@ -499,9 +579,15 @@ std::string resolvedYaml(const Workflow& wf) {
   out << geometryYaml(wf.geometry);
   writeSection(out, "aerodynamics", wf.aerodynamics.entry->schema, wf.aerodynamics.params, "model",
                wf.aerodynamics.entry->name);
-  if (wf.comparison.entry)
-    writeSection(out, "compare_with", wf.comparison.entry->schema, wf.comparison.params, "model",
-                 wf.comparison.entry->name);
+  if (wf.comparisons.size() == 1 && wf.comparisons.front().entry) {
+    const PluginSelection& c = wf.comparisons.front();
+    writeSection(out, "compare_with", c.entry->schema, c.params, "model", c.entry->name);
+  } else if (!wf.comparisons.empty()) {
+    out << "compare_with:\n";
+    for (const PluginSelection& c : wf.comparisons)
+      if (c.entry)
+        writeSection(out, "compare_with", c.entry->schema, c.params, "model", c.entry->name, true);
+  }
   if (wf.structure.entry)
     writeSection(out, "structure", wf.structure.entry->schema, wf.structure.params, "plugin",
                  wf.structure.entry->name);
@@ -516,7 +602,14 @@ std::string resolvedYaml(const Workflow& wf) {
                      wf.time.dt * r.timeScale(), wf.time.dt * double(wf.time.steps),
                      wf.time.dt * double(wf.time.steps) * r.timeScale());
   writeSection(out, "output", outputSchema(), wf.output_params);
-  if (wf.sweep.present) writeSection(out, "sweep", sweepSchema(), wf.sweep_params);
+  if (wf.sweep.present) {
+    writeSection(out, "sweep", sweepSchema(), wf.sweep_params);
+    if (!wf.sweep.confirm.empty()) {
+      out << "  confirm_with:\n";
+      for (const PluginSelection& c : wf.sweep.confirm)
+        out << "    - " << flowYaml(c, "model") << "\n";
+    }
+  }
   if (!wf.plugin_paths.empty()) {
     out << "plugins:\n  paths:\n";
     for (const auto& p : wf.plugin_paths) out << "    - " << formatValue(p.string()) << "\n";

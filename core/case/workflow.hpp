@@ -57,6 +57,11 @@ struct SweepSettings {
   std::string damping_column;  // empty: none
   double damping_from = 0.0;   // [c/V]: the window of the damping fit starts here
   long long refine_cases = 0;  // golden-section cases after the scan, about its largest peak
+  // The confirmation stage: the critical case and confirm_neighbours values either side of it
+  // run again with each of these aerodynamic models (sweep.confirm_with) in place of the
+  // workflow's (a ladder of fidelity: search cheap, confirm dear).
+  std::vector<PluginSelection> confirm;
+  long long confirm_neighbours = 1;
 };
 
 struct Workflow {
@@ -66,7 +71,7 @@ struct Workflow {
   ParamSet reference_params;
   GeometrySection geometry;  // the aircraft (present false: none given)
   PluginSelection aerodynamics, structure, gust;
-  PluginSelection comparison;  // compare_with: a second aerodynamic model (optional)
+  std::vector<PluginSelection> comparisons;  // compare_with: other aerodynamic models, in order
   TimeSettings time;
   ParamSet time_params;
   OutputSettings output;
@@ -94,5 +99,8 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
 // The workflow with every default filled in, as YAML, with units and derived quantities in
 // comments: what `gustwb check` prints and what a run directory keeps.
 std::string resolvedYaml(const Workflow& workflow);
+// A plugin section as one line of flow YAML, every parameter given ("{model: cfd, grid: {...},
+// ...}"): for an override (--set aerodynamics=...) and a list item.
+std::string flowYaml(const PluginSelection& selection, const std::string& selector_key);
 
 }  // namespace gustwb

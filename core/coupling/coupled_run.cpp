@@ -101,9 +101,10 @@ CaseModels buildModels(const Workflow& wf, const PluginRegistry& registry,
     models.structure = std::make_unique<FixedStructure>();
   models.aerodynamics =
       make<AerodynamicModel>(registry, wf.aerodynamics, wf.reference, geometry, log, output_dir);
-  if (wf.comparison.entry)
-    models.comparison =
-        make<AerodynamicModel>(registry, wf.comparison, wf.reference, geometry, log, output_dir);
+  for (const PluginSelection& c : wf.comparisons)
+    if (c.entry)
+      models.comparisons.push_back(
+          make<AerodynamicModel>(registry, c, wf.reference, geometry, log, output_dir));
   return models;
 }
 

@@ -23,7 +23,7 @@ struct CaseModels {
   std::unique_ptr<GustProfile> gust;
   std::unique_ptr<StructuralModel> structure;
   std::unique_ptr<AerodynamicModel> aerodynamics;
-  std::unique_ptr<AerodynamicModel> comparison;  // compare_with, when given
+  std::vector<std::unique_ptr<AerodynamicModel>> comparisons;  // compare_with's, in order
 };
 
 // output_dir: where the models may write (the run directory; empty when only checking).

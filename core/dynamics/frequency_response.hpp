@@ -46,6 +46,7 @@ class LinearAerodynamics {
   virtual ~LinearAerodynamics() = default;
   // After bind.
   virtual HarmonicLoads harmonicLoads(double omega) const = 0;
+  virtual double liftSlope() const = 0;  // CL_alpha [1/rad], the steady one
 };
 
 // Transfer functions per unit W [m/s] at one omega [rad/s].

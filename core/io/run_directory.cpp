@@ -33,9 +33,13 @@ bool isRunOutput(const std::string& name) {
   if (name == "checkpoints" || name == kLockFile || name == "sweep.csv" ||
       name == "turbulence.csv" || name == "spectra.csv")
     return true;
-  // A sweep's cases: case_1 .. case_N (coupling/sweep.hpp).
+  // A sweep's cases: case_1 .. case_N (coupling/sweep.hpp), its confirmations confirm_1 ..
   if (name.size() > 5 && name.rfind("case_", 0) == 0 &&
       name.find_first_not_of("0123456789", 5) == std::string::npos)
+    return true;
+  if (name == "confirm.csv") return true;
+  if (name.size() > 8 && name.rfind("confirm_", 0) == 0 &&
+      name.find_first_not_of("0123456789", 8) == std::string::npos)
     return true;
   if (std::find(kNames.begin(), kNames.end(), name) != kNames.end()) return true;
   for (const std::string_view table : {"history", "subiterations"}) {

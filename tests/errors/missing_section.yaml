@@ -1,5 +1,5 @@
 # No aerodynamics section at all (structure and gust may be left out: fixed aircraft, still air).
-# expect: {file}:3:1: error: aerodynamics: missing required section (model: one of cfd, quasi_steady)
+# expect: {file}:3:1: error: aerodynamics: missing required section (model: one of cfd, indicial_strip, quasi_steady)
 case: error_case
 reference:
   mach: 0.9

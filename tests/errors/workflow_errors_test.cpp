@@ -56,7 +56,8 @@ INSTANTIATE_TEST_SUITE_P(Files, WorkflowErrors,
                                            "missing_section", "bad_case_name", "mode_file_missing",
                                            "geometry_errors", "wing_grid_without_geometry",
                                            "cgns_missing", "output_too_large",
-                                           "nastran_without_bulk_data", "plate_without_geometry"),
+                                           "nastran_without_bulk_data", "plate_without_geometry",
+                                           "compare_with_twice", "strip_supersonic"),
                          [](const auto& info) { return test::gtestName(info.param); });
 
 }  // namespace

@@ -84,7 +84,8 @@ std::pair<double, double> amplitudes(double k, double cl_alpha) {
   const Workflow wf = loadWorkflow(file, test::registry());
   CaseModels models = buildModels(wf, test::registry(), test::quietContext().log, dir.path());
   runWorkflow(wf, models, dir.path(), test::quietContext().log);
-  runWorkflow(wf, models, *models.comparison, "quasi_steady", dir.path(), test::quietContext().log);
+  runWorkflow(wf, models, *models.comparisons.at(0), "quasi_steady", dir.path(),
+              test::quietContext().log);
   auto peak = [&](const std::string& name) {
     const auto dn = column(dir.path() / name, "dn [g]");
     double m = 0.0;

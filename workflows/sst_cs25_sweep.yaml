@@ -5,15 +5,19 @@
 # of each in RUN_DIR/sweep.csv and plots/sweep_peak.png, the critical gradient named in the log.
 # The weights and Z_mo are the paper's mass (1950 kg) with an assumed MTOW 2000 kg, MZFW
 # 1900 kg and Z_mo 15000 m (F_g 0.952 at 9000 m). After the scan, five golden-section cases
-# bracket the critical gradient between the scan's neighbours of its largest peak.
+# bracket the critical gradient between the scan's neighbours of its largest peak; then the
+# indicial strip model (Wagner's and Kuessner's lift lag, Prandtl-Glauert's time at M 0.9)
+# confirms the critical case and the scan's values either side of it (RUN_DIR/confirm_<n>/ and
+# confirm.csv: its peaks against the search's, a ladder of fidelity). The quasi-steady model is
+# linear: a down gust is the up gust's negative, the same |dn|.
 #
-#   gustwb run workflows/sst_quasi_steady_gust_sweep.yaml
+#   gustwb run workflows/sst_cs25_sweep.yaml
 #
 # Mass, inertia and centre of gravity are the paper's. The paper does not give the pitching
 # moment derivatives: cm_alpha_per_rad = -1.2 (about the centre of gravity) is chosen so that
 # the short-period frequency of this model, f c / V = 0.0119, matches the response frequency
 # the paper reports for plunge and pitch (0.012); cm_q_per_rad = -2 is an assumed pitch damping.
-case: sst_quasi_steady_gust_sweep
+case: sst_cs25_sweep
 reference:
   mach: 0.9
   altitude_m: 9000
@@ -52,3 +56,9 @@ sweep:
   values: [9, 18, 30, 45, 60, 80, 107]
   monitor: "dn [g]"
   refine_cases: 5
+  confirm_with:
+    - model: indicial_strip
+      cl_alpha_per_rad: 2.15
+      cl_0: 0.10841
+      cm_alpha_per_rad: -1.2
+      cm_q_per_rad: -2.0
