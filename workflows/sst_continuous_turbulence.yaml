@@ -4,7 +4,8 @@
 #
 #   gustwb run workflows/sst_continuous_turbulence.yaml
 #
-# Writes turbulence.csv (sigma, A-bar and N0 of dn, CL, Cm and theta, from the time history and
+# Then the same with the indicial strip model (Wagner's and Kuessner's lift lag). Writes
+# turbulence.csv (sigma, A-bar and N0 of dn, CL, Cm and theta, from each model's time history and
 # from the frequency domain) and spectra.csv (their PSDs, and the von Karman target of w_g).
 # Mass, inertia, centre of gravity and derivatives are those of sst_quasi_steady_1mcos_pitch.
 case: sst_continuous_turbulence
@@ -17,6 +18,12 @@ reference:
   moment_point_m: [6.05266, 0, 0]   # the centre of gravity
 aerodynamics:
   model: quasi_steady
+  cl_alpha_per_rad: 2.15
+  cl_0: 0.10841
+  cm_alpha_per_rad: -1.2
+  cm_q_per_rad: -2.0
+compare_with:                      # the same turbulence with the lift's lag
+  model: indicial_strip
   cl_alpha_per_rad: 2.15
   cl_0: 0.10841
   cm_alpha_per_rad: -1.2
