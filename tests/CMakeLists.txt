@@ -31,6 +31,7 @@ target_compile_definitions(gustwb_test_support PUBLIC
 add_executable(unit_tests
   unit/welch_psd_test.cpp
   unit/gust_profiles_test.cpp
+  unit/gust_file_test.cpp
   unit/frequency_response_test.cpp
   unit/entropy_fix_test.cpp
   unit/interface_test.cpp
@@ -484,7 +485,7 @@ set_tests_properties(restart.stop_and_resume PROPERTIES
   PASS_REGULAR_EXPRESSION "history.csv, subiterations.csv and the field series identical")
 add_test(NAME cli.plugins_lists_every_plugin COMMAND gustwb plugins)
 set_tests_properties(cli.plugins_lists_every_plugin PROPERTIES
-  PASS_REGULAR_EXPRESSION "flux \\(3\\):.*hlle.*hllew.*roe.*gust \\(6\\):.*cs25_discrete.*harmonic.*indicial_step.*one_minus_cosine.*sharp_edged.*von_karman.*structure \\(4\\):.*modal.*plate.*rigid_plunge.*rigid_plunge_pitch")
+  PASS_REGULAR_EXPRESSION "flux \\(3\\):.*hlle.*hllew.*roe.*gust \\(7\\):.*cs25_discrete.*gust_file.*harmonic.*indicial_step.*one_minus_cosine.*sharp_edged.*von_karman.*structure \\(4\\):.*modal.*plate.*rigid_plunge.*rigid_plunge_pitch")
 # Nested schemas are discoverable: every key of a section, and one section by name.
 add_test(NAME cli.plugins_shows_a_nested_section COMMAND gustwb plugins aerodynamics cfd grid)
 set_tests_properties(cli.plugins_shows_a_nested_section PROPERTIES

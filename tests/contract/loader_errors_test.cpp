@@ -103,16 +103,16 @@ TEST(PluginLoader, UnknownNameListsTheRegisteredNamesAndTheFoldersSearched) {
   PluginRegistry r;
   const auto folder = corePluginFolder();
   r.loadFolders({folder, "/nonexistent/plugins"});
-  EXPECT_THAT(
-      [&] { r.find(PluginKind::Gust, "one_minus_cosin"); },
-      ThrowsMessage<Error>(
-          "no gust plugin named 'one_minus_cosin'; did you mean 'one_minus_cosine'? "
-          "Registered gust plugins: cs25_discrete, harmonic, indicial_step, one_minus_cosine, "
-          "sharp_edged, von_karman. Folders "
-          "searched: " +
-          folder.string() +
-          ", /nonexistent/plugins (add folders with GUSTWB_PLUGIN_PATH or plugins.paths "
-          "in the workflow)."));
+  EXPECT_THAT([&] { r.find(PluginKind::Gust, "one_minus_cosin"); },
+              ThrowsMessage<Error>(
+                  "no gust plugin named 'one_minus_cosin'; did you mean 'one_minus_cosine'? "
+                  "Registered gust plugins: cs25_discrete, gust_file, harmonic, indicial_step, "
+                  "one_minus_cosine, "
+                  "sharp_edged, von_karman. Folders "
+                  "searched: " +
+                  folder.string() +
+                  ", /nonexistent/plugins (add folders with GUSTWB_PLUGIN_PATH or plugins.paths "
+                  "in the workflow)."));
 }
 
 TEST(PluginLoader, ATruncatedLibraryIsRefusedBeforeTheDynamicLoaderTouchesIt) {

@@ -1,5 +1,5 @@
 # A misspelt gust plugin: the registered names and the folders searched.
-# expect: {file}:19:11: error: gust.plugin: no gust plugin named 'one_minus_cosin'; did you mean 'one_minus_cosine'? Registered gust plugins: cs25_discrete, harmonic, indicial_step, one_minus_cosine, sharp_edged, von_karman. Folders searched: 
+# expect: {file}:19:11: error: gust.plugin: no gust plugin named 'one_minus_cosin'; did you mean 'one_minus_cosine'? Registered gust plugins: cs25_discrete, gust_file, harmonic, indicial_step, one_minus_cosine, sharp_edged, von_karman. Folders searched: 
 case: error_case
 reference:
   mach: 0.9

@@ -1,0 +1,1 @@
+gustwb_add_plugin(gust gust_file SOURCES gust_file.cpp gust_table.cpp)
