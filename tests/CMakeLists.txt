@@ -131,6 +131,7 @@ set(shipped_workflows
   sst_quasi_steady_1mcos_pitch
   sst_quasi_steady_harmonic
   sst_cs25_sweep
+  naca0012_cs25_sweep
   sst_continuous_turbulence
   sst_plate_modes)
 foreach(wf IN LISTS shipped_workflows)
@@ -348,6 +349,16 @@ add_test(NAME workflow.files.sst_cs25_sweep.confirm
 set_tests_properties(workflow.files.sst_cs25_sweep.confirm PROPERTIES
   DEPENDS workflow.run.sst_cs25_sweep
   PASS_REGULAR_EXPRESSION "case,model,gust.gradient_m,peak [|]dn [[]g[]][|] search,peak [|]dn [[]g[]][|] confirmed,ratio\nconfirm_1,indicial_strip,60,1[.]362[0-9]*,0[.]943[0-9]*,0[.]692[0-9]*\nconfirm_2,indicial_strip,80,1[.]494[0-9]*,1[.]079[0-9]*,0[.]722[0-9]*\nconfirm_3,indicial_strip,107,1[.]404[0-9]*,1[.]161[0-9]*,0[.]826[0-9]*\n")
+# The section's CS-25 sweep: the quasi-steady search's critical 45 m and the scan's 30 and 60 m
+# confirmed by the strip model and the flow solver (measured ratios to the search: strip 0.862,
+# 0.924, 0.960; cfd 0.874, 0.935, 0.969: the strip model within 1.5 % of the flow solver, both
+# putting the critical gradient longer than the quasi-steady model does).
+add_test(NAME workflow.files.naca0012_cs25_sweep.confirm
+         COMMAND ${CMAKE_COMMAND} -E cat
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_cs25_sweep/confirm.csv)
+set_tests_properties(workflow.files.naca0012_cs25_sweep.confirm PROPERTIES
+  DEPENDS workflow.run.naca0012_cs25_sweep
+  PASS_REGULAR_EXPRESSION "confirm_1,indicial_strip,30,1[.]669[0-9]*,1[.]438[0-9]*,0[.]86[0-9]*\nconfirm_2,indicial_strip,45,1[.]687[0-9]*,1[.]559[0-9]*,0[.]92[0-9]*\nconfirm_3,indicial_strip,60,1[.]677[0-9]*,1[.]610[0-9]*,0[.]96[0-9]*\nconfirm_4,cfd,30,1[.]669[0-9]*,1[.]4[56][0-9]*,0[.]8[67][0-9]*\nconfirm_5,cfd,45,1[.]687[0-9]*,1[.]5[78][0-9]*,0[.]93[0-9]*\nconfirm_6,cfd,60,1[.]677[0-9]*,1[.]62[0-9]*,0[.]96[0-9]*\n")
 # The ladder of fidelity on the 2D free plunge (issue 19): the flow solver's peak dn and each
 # model's against it (measured: cfd 1.672 g, quasi-steady 1.076 of it, the strip model 0.952).
 add_test(NAME workflow.files.naca0012_free_plunge_1mcos.ladder
