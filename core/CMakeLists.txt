@@ -90,6 +90,7 @@ add_library(gustwb_core SHARED
   dynamics/frequency_response.cpp
   dynamics/pratt_walker.cpp
   aero/quasi_steady.cpp
+  aero/lift_derivatives.cpp
   aero/indicial_strip.cpp
   aero/cfd_model.cpp
   aero/builtins.cpp

@@ -5,29 +5,15 @@
 #include <fmt/format.h>
 
 #include "aero/indicial_functions.hpp"
+#include "aero/reference_point_modes.hpp"
 #include "io/byte_stream.hpp"
 
 namespace gustwb {
 
 ParamSchema IndicialStrip::schema() {
   ParamSchema s;
-  s.real("cl_alpha_per_rad")
-      .unit("1/rad")
-      .required()
-      .above(0.0)
-      .doc("Lift-curve slope CL_alpha of the flow (the steady lift the indicial lift tends to)");
-  s.real("cl_0").unit("-").required().doc(
-      "Cruise lift coefficient; added to the reported CL, the forces are incremental");
-  s.real("cm_alpha_per_rad")
-      .unit("1/rad")
-      .byDefault(0.0)
-      .doc("Pitching-moment slope about the moment point; the moment lags with the lift");
-  s.real("cm_q_per_rad")
-      .unit("1/rad")
-      .byDefault(0.0)
-      .doc("Pitch-damping derivative Cm_q, per unit pitch rate theta_dot c / (2 V)");
-  s.real("cm_0").unit("-").byDefault(0.0).doc("Cruise pitching-moment coefficient (reported)");
-  s.real("cd_0").unit("-").byDefault(0.0).doc("Cruise drag coefficient (reported)");
+  LiftDerivatives::addTo(
+      s, "Lift-curve slope CL_alpha of the flow (the steady lift the indicial lift tends to)");
   s.real("leading_edge_x_m")
       .unit("m")
       .optional()
@@ -44,13 +30,7 @@ ParamSchema IndicialStrip::schema() {
 }
 
 IndicialStrip::IndicialStrip(const ParamSet& p, const PluginContext& context)
-    : reference_(*context.reference),
-      cl_alpha_(p.real("cl_alpha_per_rad")),
-      cl_0_(p.real("cl_0")),
-      cm_alpha_(p.real("cm_alpha_per_rad")),
-      cm_q_(p.real("cm_q_per_rad")),
-      cm_0_(p.real("cm_0")),
-      cd_0_(p.real("cd_0")) {
+    : reference_(*context.reference), d_(LiftDerivatives::from(p)) {
   const double M = reference_.mach;
   if (M >= 1.0)
     p.fail("compressibility",
@@ -111,9 +91,9 @@ void IndicialStrip::subiterate(const MotionState& state, AeroLoads& loads) {
     motion_next_ = motion_;
     gust_next_ = gust_lag_;
     loads.generalized_force.assign(projection_.modes(), 0.0);
-    loads.cl = cl_0_;
-    loads.cm = cm_0_;
-    loads.cd = cd_0_;
+    loads.cl = d_.cl_0;
+    loads.cm = d_.cm_0;
+    loads.cd = d_.cd_0;
     return;
   }
   if (frozen_gust_)
@@ -124,17 +104,17 @@ void IndicialStrip::subiterate(const MotionState& state, AeroLoads& loads) {
   gust_next_.input = w_le;
   const double lag_m = advance(motion_, alpha_m, aero::kWagner.A, aero::kWagner.b, motion_next_.x);
   const double lag_g = advance(gust_lag_, w_le, aero::kKuessner.A, aero::kKuessner.b, gust_next_.x);
-  const double d_cl = cl_alpha_ * (alpha_m - lag_m + w_le - lag_g);
+  const double d_cl = d_.cl_alpha * (alpha_m - lag_m + w_le - lag_g);
   // The moment keeps the quasi-steady derivatives (the gust at the moment point).
   const double w_ref = frozen_gust_ ? gust_->velocityAt(t_next_).z() : 0.0;  // [V_inf]
-  const double d_cm = cm_alpha_ * (alpha_m + w_ref) + cm_q_ * theta_dot * c / (2.0 * V);
+  const double d_cm = d_.cm_alpha * (alpha_m + w_ref) + d_.cm_q * theta_dot * c / (2.0 * V);
   const Eigen::Vector3d force(0.0, 0.0, qS * d_cl);       // [N]
   const Eigen::Vector3d moment(0.0, qS * c * d_cm, 0.0);  // [N m]
   loads.generalized_force.resize(projection_.modes());
   projection_.project({&force, 1}, {&moment, 1}, loads.generalized_force);
-  loads.cl = cl_0_ + d_cl;
-  loads.cm = cm_0_ + d_cm;
-  loads.cd = cd_0_;
+  loads.cl = d_.cl_0 + d_cl;
+  loads.cm = d_.cm_0 + d_cm;
+  loads.cd = d_.cd_0;
 }
 
 void IndicialStrip::endStep() {
@@ -167,29 +147,22 @@ dynamics::HarmonicLoads IndicialStrip::harmonicLoads(double omega) const {
   // At omega: d/ds = i kappa, kappa = omega c / (2 beta^2 V); the gust at the leading edge
   // leads the moment point's by lead_ c: e^{i omega lead_ c / V}.
   using C = std::complex<double>;
-  const std::size_t n = projection_.modes();
   const double V = reference_.velocity, c = reference_.chord;
   const double qS = reference_.dynamicPressure() * reference_.area;
   const double kappa = omega * c / (2.0 * beta2_ * V);
   const C wagner = aero::kWagner.transfer(kappa), kuessner = aero::kKuessner.transfer(kappa);
   const C i_omega(0.0, omega);
-  Eigen::VectorXd P_z(n), P_theta(n);
-  std::vector<double> unit(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) {
-    unit[i] = 1.0;
-    P_z(Eigen::Index(i)) = projection_.displacement(0, unit).z();
-    P_theta(Eigen::Index(i)) = projection_.rotation(0, unit).y();
-    unit[i] = 0.0;
-  }
+  const auto [P_z, P_theta] = referencePointModes(projection_);
   const Eigen::RowVectorXcd alpha_q =
       P_theta.transpose().cast<C>() - i_omega * P_z.transpose().cast<C>() / V;
   dynamics::HarmonicLoads h;
   // A gust not frozen is an angle of attack: Wagner's function, no delay.
   const C gust = frozen_gust_ ? kuessner * std::exp(C(0.0, omega * lead_ * c / V)) : wagner;
-  h.cl_q = cl_alpha_ * wagner * alpha_q;
-  h.cl_w = cl_alpha_ * gust;
-  h.cm_q = cm_alpha_ * alpha_q + cm_q_ * c / (2.0 * V) * i_omega * P_theta.transpose().cast<C>();
-  h.cm_w = cm_alpha_;  // quasi-steady, the gust at the moment point
+  h.cl_q = d_.cl_alpha * wagner * alpha_q;
+  h.cl_w = d_.cl_alpha * gust;
+  h.cm_q =
+      d_.cm_alpha * alpha_q + d_.cm_q * c / (2.0 * V) * i_omega * P_theta.transpose().cast<C>();
+  h.cm_w = d_.cm_alpha;  // quasi-steady, the gust at the moment point
   h.A = qS * (P_z.cast<C>() * h.cl_q + c * P_theta.cast<C>() * h.cm_q);
   h.b = qS * (P_z.cast<C>() * h.cl_w + c * P_theta.cast<C>() * h.cm_w);
   return h;

@@ -21,6 +21,7 @@
 
 #include <array>
 
+#include "aero/lift_derivatives.hpp"
 #include "dynamics/frequency_response.hpp"
 #include "gustwb/aerodynamic_model.hpp"
 #include "gustwb/modal_projection.hpp"
@@ -41,7 +42,7 @@ class IndicialStrip final : public AerodynamicModel, public dynamics::LinearAero
   std::string saveState() const override;
   void restoreState(const std::string& bytes) override;
 
-  double liftSlope() const override { return cl_alpha_; }
+  double liftSlope() const override { return d_.cl_alpha; }
   dynamics::HarmonicLoads harmonicLoads(double omega) const override;
 
  private:
@@ -54,7 +55,7 @@ class IndicialStrip final : public AerodynamicModel, public dynamics::LinearAero
                  const std::array<double, 2>& b, std::array<double, 2>& x_next) const;
 
   ReferenceCondition reference_;
-  double cl_alpha_, cl_0_, cm_alpha_, cm_q_, cm_0_, cd_0_;
+  LiftDerivatives d_;
   double beta2_ = 1.0;  // the time scaling [-]
   double lead_ = 0.0;   // how far the leading edge is ahead of the moment point [c]
   ModalProjection projection_;

@@ -9,6 +9,7 @@
 // plunge alone this is Eq. 7: M z'' = q S CL_alpha (w - z') / V.
 #pragma once
 
+#include "aero/lift_derivatives.hpp"
 #include "dynamics/frequency_response.hpp"
 #include "gustwb/aerodynamic_model.hpp"
 #include "gustwb/modal_projection.hpp"
@@ -30,14 +31,14 @@ class QuasiSteady final : public AerodynamicModel, public dynamics::LinearAerody
   // The loads as linear functions of q, q' and w_g (frequency_response.hpp), after bind: the
   // same model, for the frequency domain.
   dynamics::LinearLoads linearize() const;
-  double liftSlope() const override { return cl_alpha_; }
+  double liftSlope() const override { return d_.cl_alpha; }
   dynamics::HarmonicLoads harmonicLoads(double omega) const override {
     return dynamics::atFrequency(linearize(), omega);
   }
 
  private:
   ReferenceCondition reference_;
-  double cl_alpha_, cl_0_, cm_alpha_, cm_q_, cm_0_, cd_0_;
+  LiftDerivatives d_;
   ModalProjection projection_;
   const GustProfile* gust_ = nullptr;
   double t_next_ = 0.0;  // [c/V]

@@ -27,6 +27,24 @@ std::string overrideOf(const SweepSettings& sweep, double value) {
   return fmt::format("{}={:.17g}", sweep.key, value);
 }
 
+// One case of the sweep into case_dir, the sweep's overrides and these: resumed from its
+// checkpoint when it is the stopped case of a resumed sweep (and has begun), else afresh.
+int runCase(const RunOptions& options, const std::vector<std::string>& more,
+            const std::filesystem::path& case_dir, bool resume_it) {
+  RunOptions one;
+  one.workflow = options.workflow;
+  one.overrides = options.overrides;
+  one.overrides.insert(one.overrides.end(), more.begin(), more.end());
+  one.sweep_case = true;
+  if (resume_it && std::filesystem::exists(case_dir / kResolvedWorkflowFile)) {
+    one.resume = case_dir;
+  } else {
+    one.output = case_dir;
+    one.force = true;
+  }
+  return run(one);
+}
+
 // Cases already done by a stopped sweep: the rows of its sweep.csv.
 std::size_t casesDone(const std::filesystem::path& table) {
   std::ifstream in(table);
@@ -36,10 +54,10 @@ std::size_t casesDone(const std::filesystem::path& table) {
 }
 
 // The confirmation stage (SweepSettings::confirm): the critical value and confirm_neighbours
-// of the scan's values (sweep.values) either side of it, in increasing order, run again with each confirming
-// model in place of the workflow's aerodynamics, into RUN_DIR/confirm_<n>/; RUN_DIR/confirm.csv
-// (rewritten after each) puts their peaks beside the search's. A resumed sweep takes the rows
-// of confirm.csv as done.
+// of the scan's values (sweep.values) either side of it, in increasing order, run again with each
+// confirming model in place of the workflow's aerodynamics, into RUN_DIR/confirm_<n>/;
+// RUN_DIR/confirm.csv (rewritten after each) puts their peaks beside the search's. A resumed sweep
+// takes the rows of confirm.csv as done.
 int confirmCritical(const RunOptions& options, const Workflow& wf,
                     const std::vector<SweepRow>& rows, std::size_t critical,
                     const std::filesystem::path& dir, const std::shared_ptr<spdlog::logger>& log) {
@@ -52,8 +70,7 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
                    [](const SweepRow* a, const SweepRow* b) { return a->value < b->value; });
   const auto n = std::size_t(sweep.confirm_neighbours);
   std::vector<const SweepRow*> below, above;
-  for (const SweepRow* r : scan)
-    (r->value < rows[critical].value ? below : above).push_back(r);
+  for (const SweepRow* r : scan) (r->value < rows[critical].value ? below : above).push_back(r);
   std::vector<const SweepRow*> sorted(below.end() - std::ptrdiff_t(std::min(n, below.size())),
                                       below.end());
   sorted.push_back(&rows[critical]);
@@ -76,20 +93,10 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
       if (k >= done) {
         log->info("confirmation {} of {}: {} = {:.9g} with aerodynamics '{}', into {}", k + 1,
                   total, sweep.key, value, model.entry->name, case_dir.string());
-        RunOptions one;
-        one.workflow = options.workflow;
-        one.overrides = options.overrides;
-        one.overrides.push_back(overrideOf(sweep, value));
-        one.overrides.push_back("aerodynamics=" + flowYaml(model, "model"));
-        one.sweep_case = true;
-        if (k == done && options.resume &&
-            std::filesystem::exists(case_dir / kResolvedWorkflowFile))
-          one.resume = case_dir;
-        else {
-          one.output = case_dir;
-          one.force = true;
-        }
-        if (const int status = run(one); status != kExitOk) {
+        if (const int status = runCase(
+                options, {overrideOf(sweep, value), "aerodynamics=" + flowYaml(model, "model")},
+                case_dir, k == done && options.resume);
+            status != kExitOk) {
           log->error(
               "the sweep stopped in confirmation {} ({} = {:.9g}, '{}', exit {}); `gustwb run {} "
               "--resume {}` continues it",
@@ -175,23 +182,14 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
   const std::size_t total = sweep.values.size() + std::size_t(sweep.refine_cases);
   // Case k at value: run it (or resume it, or take it as done), then its row; a status other
   // than kExitOk stops the sweep.
-  const auto runCase = [&](std::size_t k, double value) {
+  const auto runScanCase = [&](std::size_t k, double value) {
     const std::filesystem::path case_dir = dir / sweepCaseName(k, total);
     if (k >= done) {
       log->info("sweep case {} of {}: {} = {:.9g}, into {}", k + 1, total, sweep.key, value,
                 case_dir.string());
-      RunOptions one;
-      one.workflow = options.workflow;
-      one.overrides = options.overrides;
-      one.overrides.push_back(overrideOf(sweep, value));
-      one.sweep_case = true;
-      if (k == done && options.resume && std::filesystem::exists(case_dir / kResolvedWorkflowFile))
-        one.resume = case_dir;
-      else {
-        one.output = case_dir;
-        one.force = true;
-      }
-      if (const int status = run(one); status != kExitOk) {
+      if (const int status =
+              runCase(options, {overrideOf(sweep, value)}, case_dir, k == done && options.resume);
+          status != kExitOk) {
         log->error(
             "the sweep stopped in case {} ({} = {:.9g}, exit {}); cases 1 to {} are in {}; "
             "`gustwb run {} --resume {}` continues it",
@@ -206,7 +204,7 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
     return kExitOk;
   };
   for (std::size_t k = 0; k < sweep.values.size(); ++k)
-    if (const int status = runCase(k, sweep.values[k]); status != kExitOk) return status;
+    if (const int status = runScanCase(k, sweep.values[k]); status != kExitOk) return status;
   if (sweep.refine_cases > 0) {
     // The critical value found, not gridded: golden-section steps inside the bracket of the
     // scan's largest peak and its neighbours (a < m < b, the peak at m the largest): the larger
@@ -226,7 +224,8 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
       for (long r = 0; r < sweep.refine_cases; ++r) {
         const bool right = b - m > m - a;
         const double x = right ? m + 0.381966 * (b - m) : m - 0.381966 * (m - a);
-        if (const int status = runCase(sweep.values.size() + std::size_t(r), x); status != kExitOk)
+        if (const int status = runScanCase(sweep.values.size() + std::size_t(r), x);
+            status != kExitOk)
           return status;
         if (rows.back().peak > peak) {
           (right ? a : b) = m;

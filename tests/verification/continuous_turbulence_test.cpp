@@ -15,6 +15,7 @@
 #include "dynamics/welch_psd.hpp"
 #include "gustwb/gust_profile.hpp"
 #include "io/history_table.hpp"
+#include "support/harmonic_gust_check.hpp"
 #include "support/sst_quasi_steady_case.hpp"
 #include "support/test_support.hpp"
 #include "von_karman_spectrum.hpp"
@@ -125,31 +126,11 @@ TEST(VonKarmanGust, TheSameSeedGivesTheSameGustBitForBitAndAnotherSeedAnother) {
 // frequency response's |H_dn| (the same model both ways; BDF2 at omega dt = 0.0025 is exact to
 // 1e-5, the fit of the last ten periods to the sampling).
 TEST(QuasiSteadyFrequencyResponse, MatchesTheTimeLoopInAHarmonicGust) {
-  test::TempDir dir;
-  const double k = 0.05, dt = 0.05;  // [rad/c], [c/V]
-  const int steps = int(std::ceil(60.0 * 2.0 * std::numbers::pi / k / dt));
-  const auto file = test::writeSstQuasiSteadyCase(
-      dir.path(), test::kSstPlungePitch,
-      fmt::format("{{plugin: harmonic, amplitude_m_s: 1.0, reduced_frequency: {}}}", k),
-      fmt::format("{{dt: {}, steps: {}, subiterations: 3}}", dt, steps));
-  const Workflow wf = loadWorkflow(file, test::registry());
-  CaseModels models = buildModels(wf, test::registry(), test::quietContext().log, dir.path());
-  runWorkflow(wf, models, dir.path(), test::quietContext().log);
-  const auto h = io::HistoryTable::read(dir.path() / "history.csv");
-  const auto dn = h.column("dn [g]");
-  const auto periods_10 = std::size_t(10.0 * 2.0 * std::numbers::pi / k / dt);
-  double peak = 0.0;
-  for (std::size_t n = dn.size() - periods_10; n < dn.size(); ++n)
-    peak = std::max(peak, std::abs(dn[n]));
-  const auto& qs = dynamic_cast<const QuasiSteady&>(*models.aerodynamics);
-  const ReferenceCondition& ref = wf.reference;
-  const double omega = k * ref.velocity / ref.chord;
-  const auto r = dynamics::harmonicResponse(models.structure->modes(), qs.linearize(), ref.velocity,
-                                            ref.g, 0, omega);
-  RecordProperty("dn_time", fmt::format("{:.6g}", peak));
-  RecordProperty("dn_frequency", fmt::format("{:.6g}", std::abs(r.dn)));
-  // Sampling a sine at 2 pi / (k dt) = 2513 points a period misses its peak by < 1e-6.
-  EXPECT_NEAR(peak / std::abs(r.dn), 1.0, 1e-4);
+  const auto peaks = test::harmonicGustPeaks({});
+  RecordProperty("dn_time", fmt::format("{:.6g}", peaks.time_domain));
+  RecordProperty("dn_frequency", fmt::format("{:.6g}", peaks.frequency_domain));
+  // Sampling a sine at 2513 points a period misses its peak by < 1e-6.
+  EXPECT_NEAR(peaks.time_domain / peaks.frequency_domain, 1.0, 1e-4);
 }
 
 // sigma of the quasi-steady response through 8 realisations of 150 km: the time domain's

@@ -17,6 +17,7 @@
 #include "dynamics/frequency_response.hpp"
 #include "dynamics/pratt_walker.hpp"
 #include "io/history_table.hpp"
+#include "support/harmonic_gust_check.hpp"
 #include "support/sst_quasi_steady_case.hpp"
 #include "support/test_support.hpp"
 
@@ -92,31 +93,11 @@ TEST(IndicialStrip, EnteringASharpEdgedGustBuildsLiftAsKuessnersFunction) {
 }
 
 TEST(IndicialStrip, TheTimeLoopMatchesItsFrequencyResponseInAHarmonicGust) {
-  test::TempDir dir;
-  const double k = 0.05, dt = 0.05;
-  const int steps = int(std::ceil(60.0 * 2.0 * std::numbers::pi / k / dt));
-  auto file = test::writeSstQuasiSteadyCase(
-      dir.path(), test::kSstPlungePitch,
-      fmt::format("{{plugin: harmonic, amplitude_m_s: 1.0, reduced_frequency: {}}}", k),
-      fmt::format("{{dt: {}, steps: {}, subiterations: 3}}", dt, steps));
-  // The same case with the strip model in place of the quasi-steady one.
-  const Workflow wf = loadWorkflow(file, test::registry(), {"aerodynamics.model=indicial_strip"});
-  CaseModels models = buildModels(wf, test::registry(), test::quietContext().log, dir.path());
-  runWorkflow(wf, models, dir.path(), test::quietContext().log);
-  const auto history = io::HistoryTable::read(dir.path() / "history.csv");
-  const auto dn = history.column("dn [g]");
-  const auto last_10 = std::size_t(10.0 * 2.0 * std::numbers::pi / k / dt);
-  double peak = 0.0;
-  for (std::size_t n = dn.size() - last_10; n < dn.size(); ++n)
-    peak = std::max(peak, std::abs(dn[n]));
-  const auto& strip = dynamic_cast<const IndicialStrip&>(*models.aerodynamics);
-  const ReferenceCondition& ref = wf.reference;
-  const double omega = k * ref.velocity / ref.chord;
-  const auto r = dynamics::harmonicResponse(models.structure->modes(), strip.harmonicLoads(omega),
-                                            ref.velocity, ref.g, 0, omega);
-  RecordProperty("dn_time", fmt::format("{:.6g}", peak));
-  RecordProperty("dn_frequency", fmt::format("{:.6g}", std::abs(r.dn)));
-  EXPECT_NEAR(peak / std::abs(r.dn), 1.0, 1e-3);
+  const auto peaks = test::harmonicGustPeaks({"aerodynamics.model=indicial_strip"});
+  RecordProperty("dn_time", fmt::format("{:.6g}", peaks.time_domain));
+  RecordProperty("dn_frequency", fmt::format("{:.6g}", peaks.frequency_domain));
+  // The recursion is exact for inputs linear over a step: second order, 1e-5 measured.
+  EXPECT_NEAR(peaks.time_domain / peaks.frequency_domain, 1.0, 1e-3);
 }
 
 TEST(PrattWalker, TheSstByHand) {
