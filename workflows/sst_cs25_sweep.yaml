@@ -4,8 +4,9 @@
 # density) of gradient H = 9 to 107 m: each case into RUN_DIR/case_<n>/, the peak load factor
 # of each in RUN_DIR/sweep.csv and plots/sweep_peak.png, the critical gradient named in the log.
 # The weights and Z_mo are the paper's mass (1950 kg) with an assumed MTOW 2000 kg, MZFW
-# 1900 kg and Z_mo 15000 m (F_g 0.952 at 9000 m). After the scan, five golden-section cases
-# bracket the critical gradient between the scan's neighbours of its largest peak; then the
+# 1900 kg and Z_mo 15000 m (F_g 0.952 at 9000 m). After the scan, nine golden-section cases
+# bracket the critical gradient between the scan's neighbours of its largest peak to 0.8 % of
+# it (79.57-80.22 m: 16 cases, where a grid that fine would take 123); then the
 # indicial strip model (Wagner's and Kuessner's lift lag, Prandtl-Glauert's time at M 0.9)
 # confirms the critical case and the scan's values either side of it (RUN_DIR/confirm_<n>/ and
 # confirm.csv: its peaks against the search's, a ladder of fidelity). The quasi-steady model is
@@ -55,7 +56,7 @@ sweep:
   key: gust.gradient_m
   values: [9, 18, 30, 45, 60, 80, 107]
   monitor: "dn [g]"
-  refine_cases: 5
+  refine_cases: 9
   confirm_with:
     - model: indicial_strip
       cl_alpha_per_rad: 2.15
