@@ -16,21 +16,30 @@ std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
   std::vector<SweepRow> sorted = rows;
   std::stable_sort(sorted.begin(), sorted.end(),
                    [](const SweepRow& a, const SweepRow& b) { return a.value < b.value; });
+  // A series a combination of sweep.also's values (one, unnamed, without also).
+  std::vector<std::vector<std::string>> combinations;
+  for (const SweepRow& r : sorted)
+    if (std::find(combinations.begin(), combinations.end(), r.also) == combinations.end())
+      combinations.push_back(r.also);
   const auto plot = [&](const std::string& file, const std::string& y_label, auto value,
                         bool damping_only) {
-    Series s;  // unnamed: no legend, the y axis names it
-    s.colour = seriesColour(0);
-    for (const SweepRow& r : sorted)
-      if (!damping_only || r.has_damping) {
-        s.x.push_back(r.value);
-        s.y.push_back(value(r));
-      }
-    if (s.x.empty()) return;
     LinePlot p;
+    for (std::size_t c = 0; c < combinations.size(); ++c) {
+      Series s;  // unnamed without also: no legend, the y axis names it
+      s.colour = seriesColour(c);
+      for (std::size_t d = 0; d < sweep.also.size() && d < combinations[c].size(); ++d)
+        s.name += (d ? ", " : "") + sweep.also[d].key + " = " + combinations[c][d];
+      for (const SweepRow& r : sorted)
+        if (r.also == combinations[c] && (!damping_only || r.has_damping)) {
+          s.x.push_back(r.value);
+          s.y.push_back(value(r));
+        }
+      if (!s.x.empty()) p.series.push_back(std::move(s));
+    }
+    if (p.series.empty()) return;
     p.title = case_name + ": sweep of " + sweep.key;
     p.x_label = sweep.key;
     p.y_label = y_label;
-    p.series.push_back(s);
     const auto png = folder / file;
     writeLinePlot(p, png);
     written.push_back(png);

@@ -330,9 +330,9 @@ set_tests_properties(coupled.wing_gust_3d_flexible.q2 PROPERTIES
 # the pitch-damping sweep finds where the short period's damping crosses zero, against the closed
 # form Cm_q = 2 CL_alpha I_yy / (m c^2) = 3.0912 (see its header: linear interpolation between
 # the cases puts it at 3.0897; 3.085-3.095 is that and the fit's error, 1e-6 in damping).
-# Its 7 scan cases and 9 golden-section ones: the critical gradient bracketed in [79.57, 80.22] m
-# (0.8 % of H; a grid at that spacing over 9-107 m would be 123 cases) about the scan's 80 m
-# (peak dn 1.4948 g), the rows in run order.
+# Its 7 scan cases and 9 golden-section ones a gust sense: the critical gradient bracketed in
+# [79.57, 80.22] m (0.8 % of H; a grid at that spacing over 9-107 m would be 123 cases) about the
+# scan's 80 m (peak dn 1.4948 g), the rows in run order; the down gust's the up gust's mirror.
 add_test(NAME workflow.files.sst_cs25_sweep
          COMMAND ${CMAKE_COMMAND} -E cat
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/sweep.csv
@@ -340,7 +340,7 @@ add_test(NAME workflow.files.sst_cs25_sweep
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/plots/sweep_peak.png)
 set_tests_properties(workflow.files.sst_cs25_sweep PROPERTIES
   DEPENDS workflow.run.sst_cs25_sweep
-  PASS_REGULAR_EXPRESSION "case,gust.gradient_m,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]]\ncase_01,9,[0-9.]+,[-0-9.]+,[0-9.]+\n.*case_07,107,[0-9.]+,.*case_16,80[.]219[0-9]*,.*refined: the largest peak [|]dn [[]g[]][|] = 1[.]494[0-9]* at gust[.]gradient_m = 80, bracketed in [[]79[.]574[0-9]*, 80[.]219[0-9]*[]]")
+  PASS_REGULAR_EXPRESSION "case,gust.gradient_m,gust.sense,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]]\ncase_01,9,up,0[.]808066[0-9]*,0[.]808066[0-9]*,[0-9.]+\n.*case_07,107,up,[0-9.]+,.*case_16,80[.]219[0-9]*,up,1[.]494752[0-9]*,-1[.]494752[0-9]*,.*case_17,9,down,0[.]808066[0-9]*,-0[.]808066[0-9]*,.*case_32,80[.]219[0-9]*,down,1[.]494752[0-9]*,1[.]494752[0-9]*,.*refined [(]gust[.]sense = up[)]: the largest peak [|]dn [[]g[]][|] = 1[.]494[0-9]* at gust[.]gradient_m = 80, bracketed in [[]79[.]574[0-9]*, 80[.]219[0-9]*[]].*refined [(]gust[.]sense = down[)]: the largest peak [|]dn [[]g[]][|] = 1[.]494[0-9]* at gust[.]gradient_m = 80, bracketed in [[]79[.]574[0-9]*, 80[.]219[0-9]*[]]")
 # The confirmation stage of the CS-25 sweep: the indicial strip model at the critical 80 m and
 # the scan's 60 and 107 m, its peaks against the quasi-steady search's (the strip model's lift
 # lag, stretched by beta^2 = 0.19 at M 0.9, takes 17-31 % off, the most off the shorter gusts).

@@ -9,8 +9,9 @@
 # it (79.57-80.22 m: 16 cases, where a grid that fine would take 123); then the
 # indicial strip model (Wagner's and Kuessner's lift lag, Prandtl-Glauert's time at M 0.9)
 # confirms the critical case and the scan's values either side of it (RUN_DIR/confirm_<n>/ and
-# confirm.csv: its peaks against the search's, a ladder of fidelity). The quasi-steady model is
-# linear: a down gust is the up gust's negative, the same |dn|.
+# confirm.csv: its peaks against the search's, a ladder of fidelity). Both senses of the gust
+# are scanned and searched (sweep.also); the quasi-steady model is linear, so the down gust's
+# |dn| is the up gust's, case for case.
 #
 #   gustwb run workflows/sst_cs25_sweep.yaml
 #
@@ -57,6 +58,8 @@ sweep:
   values: [9, 18, 30, 45, 60, 80, 107]
   monitor: "dn [g]"
   refine_cases: 9
+  also:                             # both senses of the gust, each scanned and searched
+    gust.sense: [up, down]
   confirm_with:
     - model: indicial_strip
       cl_alpha_per_rad: 2.15

@@ -62,10 +62,12 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
                     const std::vector<SweepRow>& rows, std::size_t critical,
                     const std::filesystem::path& dir, const std::shared_ptr<spdlog::logger>& log) {
   const SweepSettings& sweep = wf.sweep;
-  // The critical row, and the scan's rows (not the refinement's) either side of its value.
+  // The critical row, and the scan's rows (not the refinement's) either side of its value, of
+  // its combination of sweep.also.
   std::vector<const SweepRow*> scan;
-  for (std::size_t k = 0; k < sweep.values.size() && k < rows.size(); ++k)
-    if (k != critical) scan.push_back(&rows[k]);
+  for (std::size_t k = 0; k < rows.size(); ++k)
+    if (k != critical && !rows[k].refined && rows[k].also == rows[critical].also)
+      scan.push_back(&rows[k]);
   std::stable_sort(scan.begin(), scan.end(),
                    [](const SweepRow* a, const SweepRow* b) { return a->value < b->value; });
   const auto n = std::size_t(sweep.confirm_neighbours);
@@ -93,9 +95,11 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
       if (k >= done) {
         log->info("confirmation {} of {}: {} = {:.9g} with aerodynamics '{}', into {}", k + 1,
                   total, sweep.key, value, model.entry->name, case_dir.string());
-        if (const int status = runCase(
-                options, {overrideOf(sweep, value), "aerodynamics=" + flowYaml(model, "model")},
-                case_dir, k == done && options.resume);
+        std::vector<std::string> overrides = {overrideOf(sweep, value),
+                                              "aerodynamics=" + flowYaml(model, "model")};
+        for (std::size_t d = 0; d < sweep.also.size(); ++d)
+          overrides.push_back(sweep.also[d].key + "=" + rows[critical].also[d]);
+        if (const int status = runCase(options, overrides, case_dir, k == done && options.resume);
             status != kExitOk) {
           log->error(
               "the sweep stopped in confirmation {} ({} = {:.9g}, '{}', exit {}); `gustwb run {} "
@@ -139,6 +143,21 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
       throw Error(said);
     }
   }
+  // And each value of sweep.also's keys (with the first value of the key).
+  for (const auto& d : sweep.also)
+    for (const auto& v : d.values) {
+      std::vector<std::string> overrides = options.overrides;
+      if (!sweep.values.empty()) overrides.push_back(overrideOf(sweep, sweep.values.front()));
+      overrides.push_back(d.key + "=" + v);
+      try {
+        loadWorkflow(options.workflow, registry, overrides);
+      } catch (const Error& e) {
+        std::vector<std::string> said;
+        for (const auto& m : e.diagnostics())
+          said.push_back(fmt::format("sweep.also {} = {}: {}", d.key, v, m));
+        throw Error(said);
+      }
+    }
   // And each confirming model as its cases will be given it.
   for (std::size_t m = 0; m < sweep.confirm.size() && !sweep.values.empty(); ++m) {
     std::vector<std::string> overrides = options.overrides;
@@ -179,75 +198,91 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
   log->info("sweep of '{}' over {} values: {}", sweep.key, sweep.values.size(),
             fmt::join(sweep.values, ", "));
   std::vector<SweepRow> rows;
-  const std::size_t total = sweep.values.size() + std::size_t(sweep.refine_cases);
-  // Case k at value: run it (or resume it, or take it as done), then its row; a status other
-  // than kExitOk stops the sweep.
-  const auto runScanCase = [&](std::size_t k, double value) {
+  const auto combinations = sweep.combinations();
+  const std::size_t per_combination = sweep.values.size() + std::size_t(sweep.refine_cases);
+  const std::size_t total = combinations.size() * per_combination;
+  // Case k at value, in combination c of sweep.also: run it (or resume it, or take it as done),
+  // then its row; a status other than kExitOk stops the sweep.
+  const auto runScanCase = [&](std::size_t k, std::size_t c, double value, bool refined) {
     const std::filesystem::path case_dir = dir / sweepCaseName(k, total);
+    std::vector<std::string> overrides = {overrideOf(sweep, value)};
+    std::string also_text;
+    for (std::size_t d = 0; d < sweep.also.size(); ++d) {
+      overrides.push_back(sweep.also[d].key + "=" + combinations[c][d]);
+      also_text += fmt::format(", {} = {}", sweep.also[d].key, combinations[c][d]);
+    }
     if (k >= done) {
-      log->info("sweep case {} of {}: {} = {:.9g}, into {}", k + 1, total, sweep.key, value,
-                case_dir.string());
-      if (const int status =
-              runCase(options, {overrideOf(sweep, value)}, case_dir, k == done && options.resume);
+      log->info("sweep case {} of {}: {} = {:.9g}{}, into {}", k + 1, total, sweep.key, value,
+                also_text, case_dir.string());
+      if (const int status = runCase(options, overrides, case_dir, k == done && options.resume);
           status != kExitOk) {
         log->error(
-            "the sweep stopped in case {} ({} = {:.9g}, exit {}); cases 1 to {} are in {}; "
+            "the sweep stopped in case {} ({} = {:.9g}{}, exit {}); cases 1 to {} are in {}; "
             "`gustwb run {} --resume {}` continues it",
-            k + 1, sweep.key, value, status, k, (dir / "sweep.csv").string(),
+            k + 1, sweep.key, value, also_text, status, k, (dir / "sweep.csv").string(),
             options.workflow.string(), dir.string());
         return status;
       }
     }
     rows.push_back(summarizeSweepCase(sweep, value, case_dir));
+    rows.back().also = combinations[c];
+    rows.back().refined = refined;
     if (k >= done)
       io::writeFileAtomically(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
     return kExitOk;
   };
-  for (std::size_t k = 0; k < sweep.values.size(); ++k)
-    if (const int status = runScanCase(k, sweep.values[k]); status != kExitOk) return status;
-  if (sweep.refine_cases > 0) {
+  for (std::size_t c = 0; c < combinations.size(); ++c) {
+    const std::size_t first = rows.size();  // this combination's scan: rows first ..
+    std::string also_text;
+    for (std::size_t d = 0; d < sweep.also.size(); ++d)
+      also_text += fmt::format(" ({} = {})", sweep.also[d].key, combinations[c][d]);
+    for (std::size_t k = 0; k < sweep.values.size(); ++k)
+      if (const int status = runScanCase(rows.size(), c, sweep.values[k], false); status != kExitOk)
+        return status;
+    if (sweep.refine_cases <= 0) continue;
     // The critical value found, not gridded: golden-section steps inside the bracket of the
     // scan's largest peak and its neighbours (a < m < b, the peak at m the largest): the larger
     // side is split 0.381966 of its length from m; the larger of the new point and m is the
     // bracket's middle after.
     std::size_t k = 0;
-    for (std::size_t i = 0; i < rows.size(); ++i)
-      if (rows[i].peak > rows[k].peak) k = i;
+    for (std::size_t i = 0; i < sweep.values.size(); ++i)
+      if (rows[first + i].peak > rows[first + k].peak) k = i;
     if (k == 0 || k + 1 == sweep.values.size()) {
       log->warn(
-          "the scan's largest peak is at its end ({} = {:.9g}): no bracket to refine; widen "
+          "the scan's largest peak{} is at its end ({} = {:.9g}): no bracket to refine; widen "
           "sweep.values",
-          sweep.key, sweep.values[k]);
-    } else {
-      double a = sweep.values[k - 1], m = sweep.values[k], b = sweep.values[k + 1];
-      double peak = rows[k].peak;
-      for (long r = 0; r < sweep.refine_cases; ++r) {
-        const bool right = b - m > m - a;
-        const double x = right ? m + 0.381966 * (b - m) : m - 0.381966 * (m - a);
-        if (const int status = runScanCase(sweep.values.size() + std::size_t(r), x);
-            status != kExitOk)
-          return status;
-        if (rows.back().peak > peak) {
-          (right ? a : b) = m;
-          m = x;
-          peak = rows.back().peak;
-        } else {
-          (right ? b : a) = x;
-        }
-      }
-      log->info(
-          "refined: the largest peak |{}| = {:.6g} at {} = {:.6g}, bracketed in [{:.6g}, "
-          "{:.6g}]",
-          sweep.monitor, peak, sweep.key, m, a, b);
+          also_text, sweep.key, sweep.values[k]);
+      continue;
     }
+    double a = sweep.values[k - 1], m = sweep.values[k], b = sweep.values[k + 1];
+    double peak = rows[first + k].peak;
+    for (long r = 0; r < sweep.refine_cases; ++r) {
+      const bool right = b - m > m - a;
+      const double x = right ? m + 0.381966 * (b - m) : m - 0.381966 * (m - a);
+      if (const int status = runScanCase(rows.size(), c, x, true); status != kExitOk) return status;
+      if (rows.back().peak > peak) {
+        (right ? a : b) = m;
+        m = x;
+        peak = rows.back().peak;
+      } else {
+        (right ? b : a) = x;
+      }
+    }
+    log->info(
+        "refined{}: the largest peak |{}| = {:.6g} at {} = {:.6g}, bracketed in [{:.6g}, "
+        "{:.6g}]",
+        also_text, sweep.monitor, peak, sweep.key, m, a, b);
   }
   io::writeFileAtomically(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
   std::size_t critical = 0;
   for (std::size_t k = 0; k < rows.size(); ++k)
     if (rows[k].peak > rows[critical].peak) critical = k;
-  log->info("sweep done: the largest peak |{}| = {:.6g} at {} = {:.9g} (case {}); wrote {}",
-            sweep.monitor, rows[critical].peak, sweep.key, rows[critical].value, critical + 1,
-            (dir / "sweep.csv").string());
+  std::string critical_also;
+  for (std::size_t d = 0; d < sweep.also.size(); ++d)
+    critical_also += fmt::format(", {} = {}", sweep.also[d].key, rows[critical].also[d]);
+  log->info("sweep done: the largest peak |{}| = {:.6g} at {} = {:.9g}{} (case {}); wrote {}",
+            sweep.monitor, rows[critical].peak, sweep.key, rows[critical].value, critical_also,
+            critical + 1, (dir / "sweep.csv").string());
   if (!sweep.damping_column.empty()) {
     if (const auto zero = zeroDampingCrossing(rows))
       log->info(

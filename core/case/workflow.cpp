@@ -218,6 +218,47 @@ PluginSelection selectPlugin(const io::YamlNode& root, const std::string& sectio
                         diagnostics, optional);
 }
 
+// sweep.also: a mapping of workflow keys to lists of their values, each a scalar as --set takes
+// it ("down", 3000).
+std::vector<SweepSettings::Dimension> readSweepDimensions(const io::YamlNode& sweep,
+                                                          Diagnostics& diagnostics) {
+  std::vector<SweepSettings::Dimension> out;
+  const io::YamlNode* node = sweep.find("also");
+  if (!node) return out;
+  if (!node->isMap()) {
+    diagnostics.error(node->where, "sweep.also",
+                      "expected a mapping of workflow keys to lists of values (gust.sense: [up, "
+                      "down]), found " +
+                          node->describe());
+    return out;
+  }
+  for (const auto& [key, value] : node->entries) {
+    const std::string path = "sweep.also." + key.scalar;
+    if (key.scalar.rfind("sweep", 0) == 0 || key.scalar == "case") {
+      diagnostics.error(key.where, path,
+                        "expected a key of the case (gust.sense, reference.altitude_m, ...), "
+                        "found '" +
+                            key.scalar + "'");
+      continue;
+    }
+    if (value.kind != io::YamlNode::Kind::Sequence || value.items.empty()) {
+      diagnostics.error(value.where, path,
+                        "expected a list of at least one value, found " + value.describe());
+      continue;
+    }
+    SweepSettings::Dimension d{key.scalar, {}};
+    for (const auto& item : value.items) {
+      if (item.kind != io::YamlNode::Kind::Scalar) {
+        diagnostics.error(item.where, path, "expected a scalar value, found " + item.describe());
+        continue;
+      }
+      d.values.push_back(item.scalar);
+    }
+    out.push_back(std::move(d));
+  }
+  return out;
+}
+
 // parent.key (compare_with, sweep.confirm_with): one aerodynamic model (a mapping) or several
 // (a list of them), each run through the same case: a ladder of fidelity in one run directory.
 // A model once: its history is history_<model>.csv. label: the key's path in messages.
@@ -437,7 +478,8 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
   if (const io::YamlNode* sweep_node = root.find("sweep")) {
     wf.sweep_params =
         validateSection(sweepSchema(), sweep_node, SectionRef{"sweep", "", sweep_node->where},
-                        base_dir, diagnostics, {"confirm_with"});
+                        base_dir, diagnostics, {"confirm_with", "also"});
+    if (sweep_node->isMap()) wf.sweep.also = readSweepDimensions(*sweep_node, diagnostics);
     if (sweep_node->isMap())
       wf.sweep.confirm = selectModels(*sweep_node, "confirm_with", "sweep.confirm_with", registry,
                                       base_dir, diagnostics);
@@ -556,6 +598,20 @@ void writeSection(std::ostringstream& out, const std::string& name, const ParamS
 
 }  // namespace
 
+std::vector<std::vector<std::string>> SweepSettings::combinations() const {
+  std::vector<std::vector<std::string>> out = {{}};
+  for (const Dimension& d : also) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& prefix : out)
+      for (const auto& v : d.values) {
+        next.push_back(prefix);
+        next.back().push_back(v);
+      }
+    out = std::move(next);
+  }
+  return out;
+}
+
 std::string flowYaml(const PluginSelection& selection, const std::string& selector_key) {
   std::string out = "{" + selector_key + ": " + (selection.entry ? selection.entry->name : "");
   for (const auto& e : selection.params.entries())
@@ -604,6 +660,14 @@ std::string resolvedYaml(const Workflow& wf) {
   writeSection(out, "output", outputSchema(), wf.output_params);
   if (wf.sweep.present) {
     writeSection(out, "sweep", sweepSchema(), wf.sweep_params);
+    if (!wf.sweep.also.empty()) {
+      out << "  also:\n";
+      for (const auto& d : wf.sweep.also) {
+        out << "    " << d.key << ": [";
+        for (std::size_t k = 0; k < d.values.size(); ++k) out << (k ? ", " : "") << d.values[k];
+        out << "]\n";
+      }
+    }
     if (!wf.sweep.confirm.empty()) {
       out << "  confirm_with:\n";
       for (const PluginSelection& c : wf.sweep.confirm)

@@ -62,6 +62,16 @@ struct SweepSettings {
   // workflow's (a ladder of fidelity: search cheap, confirm dear).
   std::vector<PluginSelection> confirm;
   long long confirm_neighbours = 1;
+  // Further dimensions (sweep.also: key -> values, as --set writes them): the sweep runs its
+  // scan and search over `key` once a combination of these (the last varying fastest), e.g. both
+  // gust senses, several altitudes.
+  struct Dimension {
+    std::string key;
+    std::vector<std::string> values;
+  };
+  std::vector<Dimension> also;
+  // The combinations of also's values, in run order (one, empty, without also).
+  std::vector<std::vector<std::string>> combinations() const;
 };
 
 struct Workflow {

@@ -63,16 +63,18 @@ std::optional<DampingCrossing> zeroDampingCrossing(const std::vector<SweepRow>& 
 }
 
 std::string sweepTable(const SweepSettings& sweep, const std::vector<SweepRow>& rows) {
-  std::string out = fmt::format("case,{},peak |{}|,{} at peak,t at peak [c/V]", sweep.key,
-                                sweep.monitor, sweep.monitor);
+  std::string out = "case," + sweep.key;
+  for (const auto& d : sweep.also) out += "," + d.key;
+  out += fmt::format(",peak |{}|,{} at peak,t at peak [c/V]", sweep.monitor, sweep.monitor);
   if (!sweep.damping_column.empty())
     out +=
         fmt::format(",frequency of {} [Hz],f c/V,damping ratio,fit residual", sweep.damping_column);
   out += "\n";
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SweepRow& r = rows[k];
-    out += fmt::format("{},{:.9g},{:.9g},{:.9g},{:.9g}", sweepCaseName(k, rows.size()), r.value,
-                       r.peak, r.peak_signed, r.peak_time);
+    out += fmt::format("{},{:.9g}", sweepCaseName(k, rows.size()), r.value);
+    for (const auto& v : r.also) out += "," + v;
+    out += fmt::format(",{:.9g},{:.9g},{:.9g}", r.peak, r.peak_signed, r.peak_time);
     if (!sweep.damping_column.empty()) {
       if (r.has_damping)
         out += fmt::format(",{:.9g},{:.9g},{:.9g},{:.3e}", r.frequency_hz, r.reduced_frequency,

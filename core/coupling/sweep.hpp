@@ -17,10 +17,12 @@
 namespace gustwb {
 
 struct SweepRow {
-  double value = 0.0;        // the swept key's value
-  double peak = 0.0;         // max |monitor| over the history
-  double peak_signed = 0.0;  // the monitor there
-  double peak_time = 0.0;    // [c/V]
+  std::vector<std::string> also;  // the values of sweep.also's keys for this case, in order
+  double value = 0.0;             // the swept key's value
+  bool refined = false;           // a golden-section case (not one of the scan's values)
+  double peak = 0.0;              // max |monitor| over the history
+  double peak_signed = 0.0;       // the monitor there
+  double peak_time = 0.0;         // [c/V]
   bool has_damping = false;
   double frequency_hz = 0.0, reduced_frequency = 0.0, damping = 0.0, residual = 0.0;
 };

@@ -57,7 +57,8 @@ INSTANTIATE_TEST_SUITE_P(Files, WorkflowErrors,
                                            "geometry_errors", "wing_grid_without_geometry",
                                            "cgns_missing", "output_too_large",
                                            "nastran_without_bulk_data", "plate_without_geometry",
-                                           "compare_with_twice", "strip_supersonic"),
+                                           "compare_with_twice", "strip_supersonic",
+                                           "sweep_also_bad"),
                          [](const auto& info) { return test::gtestName(info.param); });
 
 }  // namespace
