@@ -152,11 +152,13 @@ void RunRenderer::drawModes(const Workflow& wf, const StructuralModel& structure
   image_seconds_ += since(t0);
 }
 
-void RunRenderer::drawSweep(const SweepSettings& sweep, const std::vector<SweepRow>& rows) {
+void RunRenderer::drawSweep(const SweepSettings& sweep, const std::vector<SweepRow>& rows,
+                            const std::vector<SweepHistory>& critical) {
   if (!displayReady()) return;
   const auto t0 = Clock::now();
   try {
-    plots_written_ += long(writeSweepPlots(sweep, rows, case_name_, run_dir_ / "plots").size());
+    plots_written_ +=
+        long(writeSweepPlots(sweep, rows, case_name_, run_dir_ / "plots", critical).size());
   } catch (const Error& e) {
     imagesFailed(e.what());
   } catch (const std::exception& e) {

@@ -24,6 +24,7 @@
 #include "coupling/sweep.hpp"
 #include "render/headless_display.hpp"
 #include "render/image_settings.hpp"
+#include "render/sweep_plots.hpp"
 
 namespace gustwb::render {
 
@@ -43,7 +44,8 @@ class RunRenderer {
   // The structure's elastic modes as images of the wing (mode_images.hpp), once, at the start.
   void drawModes(const Workflow& workflow, const StructuralModel& structure);
   // A sweep's plots (sweep_plots.hpp), at its end.
-  void drawSweep(const SweepSettings& sweep, const std::vector<SweepRow>& rows);
+  void drawSweep(const SweepSettings& sweep, const std::vector<SweepRow>& rows,
+                 const std::vector<SweepHistory>& critical = {});
   // The plots of every history of the run; at the end of a run, or again later.
   void drawPlots(const std::string& main_label);
   // One log line: what was written, and what it cost per field output.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "io/history_table.hpp"
 #include "render/line_plot.hpp"
 
 namespace gustwb::render {
@@ -9,7 +10,8 @@ namespace gustwb::render {
 std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
                                                    const std::vector<SweepRow>& rows,
                                                    const std::string& case_name,
-                                                   const std::filesystem::path& folder) {
+                                                   const std::filesystem::path& folder,
+                                                   const std::vector<SweepHistory>& critical) {
   std::vector<std::filesystem::path> written;
   std::filesystem::create_directories(folder);
   // By value: the refinement's cases come after the scan's in the table.
@@ -54,6 +56,25 @@ std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
     plot(
         "sweep_frequency.png", "frequency of " + sweep.damping_column + " [Hz]",
         [](const SweepRow& r) { return r.frequency_hz; }, true);
+  }
+  if (!critical.empty()) {
+    LinePlot p;
+    p.title = case_name + ": the critical cases";
+    p.x_label = "t [c/V]";
+    p.y_label = sweep.monitor;
+    for (std::size_t k = 0; k < critical.size(); ++k) {
+      const io::HistoryTable h = io::HistoryTable::read(critical[k].history);
+      Series s;
+      s.name = critical[k].label;
+      s.colour = seriesColour(k);
+      const auto t = h.column("t [c/V]"), y = h.column(sweep.monitor);
+      s.x.assign(t.begin(), t.end());
+      s.y.assign(y.begin(), y.end());
+      p.series.push_back(std::move(s));
+    }
+    const auto png = folder / "sweep_critical.png";
+    writeLinePlot(p, png);
+    written.push_back(png);
   }
   return written;
 }

@@ -1,6 +1,8 @@
 // The plots of a sweep (coupling/sweep.hpp), in RUN_DIR/plots/: sweep_peak.png, the monitored
-// column's peak against the swept key (the envelope of a gust-gradient search); with a damping
-// column, sweep_damping.png and sweep_frequency.png against the key (a flutter sweep: where the
+// column's peak against the swept key (the envelope of a gust-gradient search), a series a
+// combination of sweep.also; sweep_critical.png, the critical cases' time histories of the
+// monitored column (each combination's, and their confirmations); with a damping column,
+// sweep_damping.png and sweep_frequency.png against the key (a flutter sweep: where the
 // damping crosses zero).
 #pragma once
 
@@ -13,9 +15,17 @@
 
 namespace gustwb::render {
 
+// A case's history for the plot of the critical cases: its legend and its history.csv.
+struct SweepHistory {
+  std::string label;
+  std::filesystem::path history;
+};
+
+// critical: the histories of sweep_critical.png, the monitored column against t (none: no plot).
 std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
                                                    const std::vector<SweepRow>& rows,
                                                    const std::string& case_name,
-                                                   const std::filesystem::path& folder);
+                                                   const std::filesystem::path& folder,
+                                                   const std::vector<SweepHistory>& critical = {});
 
 }  // namespace gustwb::render

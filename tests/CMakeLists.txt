@@ -356,7 +356,8 @@ set_tests_properties(workflow.files.sst_cs25_sweep.confirm PROPERTIES
 # putting the critical gradient longer than the quasi-steady model does).
 add_test(NAME workflow.files.naca0012_cs25_sweep.confirm
          COMMAND ${CMAKE_COMMAND} -E cat
-                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_cs25_sweep/confirm.csv)
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_cs25_sweep/confirm.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_cs25_sweep/plots/sweep_critical.png)
 set_tests_properties(workflow.files.naca0012_cs25_sweep.confirm PROPERTIES
   DEPENDS workflow.run.naca0012_cs25_sweep
   PASS_REGULAR_EXPRESSION "confirm_1,indicial_strip,30,1[.]669[0-9]*,1[.]438[0-9]*,0[.]86[0-9]*\nconfirm_2,indicial_strip,45,1[.]687[0-9]*,1[.]559[0-9]*,0[.]92[0-9]*\nconfirm_3,indicial_strip,60,1[.]677[0-9]*,1[.]610[0-9]*,0[.]96[0-9]*\nconfirm_4,cfd,30,1[.]669[0-9]*,1[.]4[56][0-9]*,0[.]8[67][0-9]*\nconfirm_5,cfd,45,1[.]687[0-9]*,1[.]5[78][0-9]*,0[.]93[0-9]*\nconfirm_6,cfd,60,1[.]677[0-9]*,1[.]62[0-9]*,0[.]96[0-9]*\n")

@@ -60,7 +60,8 @@ std::size_t casesDone(const std::filesystem::path& table) {
 // takes the rows of confirm.csv as done.
 int confirmCritical(const RunOptions& options, const Workflow& wf,
                     const std::vector<SweepRow>& rows, std::size_t critical,
-                    const std::filesystem::path& dir, const std::shared_ptr<spdlog::logger>& log) {
+                    const std::filesystem::path& dir, const std::shared_ptr<spdlog::logger>& log,
+                    std::vector<render::SweepHistory>& critical_histories) {
   const SweepSettings& sweep = wf.sweep;
   // The critical row, and the scan's rows (not the refinement's) either side of its value, of
   // its combination of sweep.also.
@@ -110,6 +111,9 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
         }
       }
       const SweepRow confirmed = summarizeSweepCase(sweep, value, case_dir);
+      if (sorted[i] == &rows[critical])
+        critical_histories.push_back(
+            {fmt::format("{} ({})", model.entry->name, name), case_dir / kHistoryFile});
       const double ratio = sorted[i]->peak > 0.0 ? confirmed.peak / sorted[i]->peak : 0.0;
       table += fmt::format("{},{},{:.9g},{:.9g},{:.9g},{:.6g}\n", name, model.entry->name, value,
                            sorted[i]->peak, confirmed.peak, ratio);
@@ -227,6 +231,7 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
     rows.push_back(summarizeSweepCase(sweep, value, case_dir));
     rows.back().also = combinations[c];
     rows.back().refined = refined;
+    rows.back().case_name = case_dir.filename().string();
     if (k >= done)
       io::writeFileAtomically(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
     return kExitOk;
@@ -294,12 +299,27 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
       log->info("the damping of '{}' does not go from positive to negative between cases",
                 sweep.damping_column);
   }
+  // The critical case of each combination of sweep.also, then its confirmations: their
+  // histories in one plot.
+  std::vector<render::SweepHistory> critical_histories;
+  for (const auto& combination : combinations) {
+    const SweepRow* top = nullptr;
+    for (const SweepRow& r : rows)
+      if (r.also == combination && (!top || r.peak > top->peak)) top = &r;
+    if (!top) continue;
+    std::string label = fmt::format("{} ({}, {} = {:.6g}", wf.aerodynamics.entry->name,
+                                    top->case_name, sweep.key, top->value);
+    for (std::size_t d = 0; d < sweep.also.size(); ++d)
+      label += fmt::format(", {} = {}", sweep.also[d].key, combination[d]);
+    critical_histories.push_back({label + ")", dir / top->case_name / kHistoryFile});
+  }
   if (!sweep.confirm.empty())
-    if (const int status = confirmCritical(options, wf, rows, critical, dir, log);
+    if (const int status =
+            confirmCritical(options, wf, rows, critical, dir, log, critical_histories);
         status != kExitOk)
       return status;
   render::RunRenderer renderer(wf, dir, log, std::nullopt);
-  renderer.drawSweep(sweep, rows);
+  renderer.drawSweep(sweep, rows, critical_histories);
   renderer.report();
   return kExitOk;
 }

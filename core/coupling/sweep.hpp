@@ -20,6 +20,7 @@ struct SweepRow {
   std::vector<std::string> also;  // the values of sweep.also's keys for this case, in order
   double value = 0.0;             // the swept key's value
   bool refined = false;           // a golden-section case (not one of the scan's values)
+  std::string case_name;          // its run directory in the sweep's (case_07)
   double peak = 0.0;              // max |monitor| over the history
   double peak_signed = 0.0;       // the monitor there
   double peak_time = 0.0;         // [c/V]
