@@ -69,7 +69,17 @@ std::string sweepTable(const SweepSettings& sweep, const std::vector<SweepRow>& 
   if (!sweep.damping_column.empty())
     out +=
         fmt::format(",frequency of {} [Hz],f c/V,damping ratio,fit residual", sweep.damping_column);
-  out += "\n";
+  out += ",critical\n";
+  // The envelope's critical case: the largest peak of each combination of sweep.also.
+  std::vector<bool> critical(rows.size(), false);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    bool largest = true;
+    for (std::size_t j = 0; j < rows.size() && largest; ++j)
+      if (rows[j].also == rows[k].also &&
+          (rows[j].peak > rows[k].peak || (rows[j].peak == rows[k].peak && j < k)))
+        largest = false;
+    critical[k] = largest;
+  }
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SweepRow& r = rows[k];
     out += fmt::format("{},{:.9g}", sweepCaseName(k, rows.size()), r.value);
@@ -82,7 +92,7 @@ std::string sweepTable(const SweepSettings& sweep, const std::vector<SweepRow>& 
       else
         out += ",,,,";
     }
-    out += "\n";
+    out += critical[k] ? ",yes\n" : ",\n";
   }
   return out;
 }

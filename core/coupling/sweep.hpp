@@ -42,7 +42,8 @@ struct DampingCrossing {
 };
 std::optional<DampingCrossing> zeroDampingCrossing(const std::vector<SweepRow>& rows);
 
-// sweep.csv: a row a case, the header naming the key and the columns.
+// sweep.csv: a row a case, the header naming the key and the columns; the last, critical, says
+// "yes" at the largest peak of each combination of sweep.also (the envelope's critical case).
 std::string sweepTable(const SweepSettings& sweep, const std::vector<SweepRow>& rows);
 
 }  // namespace gustwb

@@ -69,7 +69,7 @@ TEST(Sweep, SummarisesPeaksAndFindsWhereTheDampingCrossesZero) {
   const std::string table = sweepTable(sweep, rows);
   EXPECT_THAT(table, ::testing::StartsWith(
                          "case,reference.altitude_m,peak |dn [g]|,dn [g] at peak,t at peak [c/V],"
-                         "frequency of q2 [-] [Hz],f c/V,damping ratio,fit residual\n"
+                         "frequency of q2 [-] [Hz],f c/V,damping ratio,fit residual,critical\n"
                          "case_1,1000,1.5,-1.5,5,3,0.03,0.03"));
   // No crossing when every case is stable.
   rows.pop_back();
