@@ -1,6 +1,7 @@
 // After a run through continuous turbulence (a gust with a spectrum, gust_profile.hpp): the
-// response statistics of CS-25.341(b) from the time history and, for the quasi-steady model,
-// from the frequency domain, so that the two can be put side by side.
+// response statistics of CS-25.341(b) from the time history and, for a model whose loads are
+// linear in the motion and the gust (quasi-steady, indicial strip: LinearAerodynamics), from the
+// frequency domain, so that the two can be put side by side.
 //
 // For each quantity y of the history (dn, CL, Cm, theta, every elastic q_i, the model's extra
 // loads): the rms sigma_y about its mean, A-bar = sigma_y / sigma_w (sigma_w the spectrum's

@@ -59,7 +59,7 @@ class GustFile final : public gustwb::GustProfile {
     const double scale = p.real("velocity_unit_m_s") / context.reference->velocity;
     for (auto& component : table_.values)
       for (double& v : component) v *= scale;
-    const std::size_t nx = table_.x.size(), ny = table_.y.size();
+    const std::size_t nx = table_.x.size();
     bool ends_zero = true;
     for (const auto& component : table_.values)
       for (std::size_t j = 0; j < component.size() / std::max<std::size_t>(nx, 1); ++j)
@@ -69,7 +69,6 @@ class GustFile final : public gustwb::GustProfile {
     double dx_min = table_.x.back() - table_.x.front();
     for (std::size_t i = 1; i < nx; ++i) dx_min = std::min(dx_min, table_.x[i] - table_.x[i - 1]);
     feature_ = 4.0 * dx_min * L_ / c_;
-    (void)ny;
   }
 
   void velocity(const gustwb::GustQuery& query, const gustwb::GustVelocity& out) const override {
