@@ -107,7 +107,8 @@ TEST(Metrics, AFoldedCellIsRefusedByName) {
 }
 
 TEST(Metrics, TheSharedGridIsRightHandedAndClosed) {
-  const auto g = io::readPlot3d(std::string(GUSTWB_SOURCE_DIR) + "/share/grids/naca0012_c_257x65.x");
+  const auto g =
+      io::readPlot3d(std::string(GUSTWB_SOURCE_DIR) + "/share/grids/naca0012_c_257x65.x");
   const BlockMetrics m = computeMetrics(g.blocks[0]);
   EXPECT_EQ(m.volume.size(), 256u * 64u);
   EXPECT_LT(worstClosure(m), 1e-13);
