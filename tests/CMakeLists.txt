@@ -331,7 +331,7 @@ set_tests_properties(coupled.wing_gust_3d_flexible.q2 PROPERTIES
 # form Cm_q = 2 CL_alpha I_yy / (m c^2) = 3.0912 (see its header: linear interpolation between
 # the cases puts it at 3.0897; 3.085-3.095 is that and the fit's error, 1e-6 in damping).
 # Its 7 scan cases and 9 golden-section ones a gust sense: the critical gradient bracketed in
-# [79.57, 80.22] m (0.8 % of H; a grid at that spacing over 9-107 m would be 123 cases) about the
+# [79.57, 80.22] m (0.8 % of H; a grid at the bracket's 0.65 m over 9-107 m would be 153 cases) about the
 # scan's 80 m (peak dn 1.4948 g), the rows in run order; the down gust's the up gust's mirror.
 add_test(NAME workflow.files.sst_cs25_sweep
          COMMAND ${CMAKE_COMMAND} -E cat

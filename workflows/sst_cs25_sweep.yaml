@@ -6,9 +6,9 @@
 # The weights and Z_mo are the paper's mass (1950 kg) with an assumed MTOW 2000 kg, MZFW
 # 1900 kg and Z_mo 15000 m (F_g 0.952 at 9000 m). After the scan, nine golden-section cases
 # bracket the critical gradient between the scan's neighbours of its largest peak to 0.8 % of
-# it (79.57-80.22 m: 16 cases, where a grid that fine would take 123); then the
-# indicial strip model (Wagner's and Kuessner's lift lag, Prandtl-Glauert's time at M 0.9)
-# confirms the critical case and the scan's values either side of it (RUN_DIR/confirm_<n>/ and
+# it (79.57-80.22 m: 16 cases a sense, where a grid as fine as the bracket, 0.65 m, over
+# 9-107 m would take 153); then the indicial strip model (Wagner's and Kuessner's lift lag,
+# Prandtl-Glauert's time at M 0.9) confirms the critical case and the scan's values either side of it (RUN_DIR/confirm_<n>/ and
 # confirm.csv: its peaks against the search's, a ladder of fidelity). Both senses of the gust
 # are scanned and searched (sweep.also); the quasi-steady model is linear, so the down gust's
 # |dn| is the up gust's, case for case.

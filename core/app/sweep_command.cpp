@@ -79,7 +79,6 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
   sorted.push_back(&rows[critical]);
   sorted.insert(sorted.end(), above.begin(),
                 above.begin() + std::ptrdiff_t(std::min(n, above.size())));
-  const std::size_t first = 0, last = sorted.size() - 1;
   const std::size_t total = sweep.confirm.size() * sorted.size();
   const std::size_t done = options.resume ? casesDone(dir / "confirm.csv") : 0;
   std::string table = fmt::format("case,model,{},peak |{}| search,peak |{}| confirmed,ratio\n",
@@ -88,7 +87,7 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
   log->info("confirming the critical {} = {:.9g} and {} value(s) either side with {} model(s)",
             sweep.key, rows[critical].value, n, sweep.confirm.size());
   for (const PluginSelection& model : sweep.confirm)
-    for (std::size_t i = first; i <= last; ++i, ++k) {
+    for (std::size_t i = 0; i < sorted.size(); ++i, ++k) {
       const double value = sorted[i]->value;
       const int digits = int(std::to_string(total).size());
       const std::string name = fmt::format("confirm_{:0{}d}", k + 1, digits);

@@ -162,6 +162,14 @@ std::vector<TurbulenceStatistic> writeTurbulenceResponse(
       }
       statistics.push_back({run.model, "w_g [m/s]", rms(w), 0.0, sigma_w, std::nullopt});
     }
+    // The frequency response at the PSD's frequencies inside the band, once for every quantity.
+    std::vector<std::optional<dynamics::HarmonicResponse>> at_psd(frequencies.size());
+    if (linear)
+      for (std::size_t m = 0; m < frequencies.size(); ++m) {
+        const double omega = 2.0 * std::numbers::pi * frequencies[m];
+        const double k = omega * c / V;
+        if (k >= spectrum->k_min && k <= spectrum->k_max) at_psd[m] = responseAt(omega);
+      }
     for (const Quantity& y : present) {
       if (!h.has(y.column)) continue;
       const auto x = h.column(y.column).subspan(r0, n);
@@ -196,11 +204,10 @@ std::vector<TurbulenceStatistic> writeTurbulenceResponse(
         if (psd.frequency == frequencies) {
           std::vector<double> fd(frequencies.size(), 0.0);
           for (std::size_t m = 0; m < fd.size(); ++m) {
+            if (!at_psd[m]) continue;
             const double omega = 2.0 * std::numbers::pi * frequencies[m];
-            const double k = omega * c / V;
-            if (k < spectrum->k_min || k > spectrum->k_max) continue;
-            const auto r = responseAt(omega);
-            fd[m] = std::norm(transfer(y, r, pitch)) * 2.0 * std::numbers::pi * Phi_omega(omega);
+            fd[m] = std::norm(transfer(y, *at_psd[m], pitch)) * 2.0 * std::numbers::pi *
+                    Phi_omega(omega);
           }
           psd_columns.push_back(
               fmt::format("{} {} frequency domain [{}]", run.model, name, psdUnit(unit)));

@@ -122,9 +122,7 @@ class VonKarman final : public gustwb::GustProfile {
   std::optional<gustwb::GustSpectrum> spectrum() const override {
     gustwb::GustSpectrum s;
     s.sigma = sigma_ / V_;
-    s.phi = [c = c_, V = V_, sigma = sigma_, L = L_](double k) {
-      return vk::transversePsd(k / c, sigma, L) / (c * V * V);
-    };
+    s.phi = [c = c_, V = V_, sigma = sigma_, L = L_](double k) { return phi(k, c, V, sigma, L); };
     s.k_min = k_min_;
     s.k_max = k_max_;
     return s;
@@ -132,7 +130,10 @@ class VonKarman final : public gustwb::GustProfile {
 
  private:
   // phi(k) [V_inf^2 per rad/c] at k = Omega c (the variance in dk is Phi(Omega) dk / c).
-  double phi(double k) const { return vk::transversePsd(k / c_, sigma_, L_) / (c_ * V_ * V_); }
+  static double phi(double k, double c, double V, double sigma, double L) {
+    return vk::transversePsd(k / c, sigma, L) / (c * V * V);
+  }
+  double phi(double k) const { return phi(k, c_, V_, sigma_, L_); }
 
   // The half-cosine ramp in at the front and out at the end of the record [-].
   double ramp(double x) const {
