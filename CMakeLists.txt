@@ -26,6 +26,11 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # sqrt and friends need not set errno (nothing reads it): without this GCC keeps a scalar
 # fallback call in every square root and cannot vectorise the flux loops. Results unchanged.
 add_compile_options(-fno-math-errno)
+# Floating-point operations may be computed where a branch would not have needed them (nothing
+# traps on them: no fenv, no signal handler): without this GCC keeps Harten's entropy fix, whose
+# division it sinks into a branch, out of if-conversion, and the Roe batch loop stays scalar.
+# Each operation is still IEEE's, in the same order: results are bitwise unchanged.
+add_compile_options(-fno-trapping-math)
 if(GUSTWB_WERROR)
   add_compile_options(-Werror)
 endif()

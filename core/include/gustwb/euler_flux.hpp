@@ -236,13 +236,13 @@ inline void roeFluxes(const FaceStates& in, const FaceFluxes& out, double gamma,
   double *mass = out.mass, *momentum_x = out.momentum_x, *momentum_y = out.momentum_y,
          *momentum_z = out.momentum_z, *energy = out.energy;
   const std::size_t n = in.n;
-  int admissible = 1;
+  double inadmissible = 0.0;  // a double, not a bool: a mask of the loop's own width
   // No face's output is another face's input (GCC does not take __restrict on locals).
 #pragma GCC ivdep
   for (std::size_t k = 0; k < n; ++k) {
     const Primitive l{rho_l[k], u_l[k], v_l[k], w_l[k], p_l[k]};
     const Primitive r{rho_r[k], u_r[k], v_r[k], w_r[k], p_r[k]};
-    admissible &= (l.rho > 0.0) & (l.p > 0.0) & (r.rho > 0.0) & (r.p > 0.0);
+    inadmissible += (l.rho > 0.0 && l.p > 0.0 && r.rho > 0.0 && r.p > 0.0) ? 0.0 : 1.0;
     const Face f{nx[k], ny[k], nz[k], vn_grid[k]};
     const Conserved F = roeFlux(l, r, f, gamma, fix);
     mass[k] = F[0] * area[k];
@@ -251,7 +251,7 @@ inline void roeFluxes(const FaceStates& in, const FaceFluxes& out, double gamma,
     momentum_z[k] = F[3] * area[k];
     energy[k] = F[4] * area[k];
   }
-  if (!admissible) throwInadmissibleFace(in, scheme);
+  if (inadmissible != 0.0) throwInadmissibleFace(in, scheme);
 }
 
 }  // namespace gustwb::euler
