@@ -1,7 +1,8 @@
 // The inviscid residual of a block, R_i = sum over the cell's faces of F . S (the net flux out),
-// computed a grid line at a time: the face states of a whole line are reconstructed (MUSCL) into
-// structure-of-arrays buffers and handed to the flux plugin in one call. Directions marked thin
-// (2D) carry no flux.
+// computed a batch of faces at a time: the face states of a batch are reconstructed (MUSCL) into
+// structure-of-arrays buffers and handed to the flux plugin in one call. A batch runs along the
+// direction contiguous in memory (i, or j where i is thin): that direction's faces a grid line at
+// a time, the others' a row along it at a time. Directions marked thin (2D) carry no flux.
 #pragma once
 
 #include <array>
@@ -23,7 +24,19 @@ class InviscidResidual {
   void compute(FlowBlock& b);
 
  private:
+  static constexpr long kRowBatch = 64;  // faces in a batch across rows (computeAcrossRows)
   void resize(std::size_t faces);
+  // The faces normal to a, the contiguous direction, a grid line along a at a time; those normal
+  // to d, a row along a at a time.
+  void computeAlongLines(FlowBlock& b, int a, const std::array<std::vector<double>, 4>& unit);
+  void computeAcrossRows(FlowBlock& b, int d, int a,
+                         const std::array<std::vector<double>, 4>& unit);
+  // The reconstructed states of a batch of faces, first order where they are not admissible;
+  // face f lies between cells left_of_face0 + f and right_of_face0 + f.
+  void fallBackToFirstOrder(const FlowBlock& b, long faces, long left_of_face0,
+                            long right_of_face0);
+  // The flux plugin over the first `faces` states, geometry = nx, ny, nz, area, vn_grid.
+  void callFlux(std::size_t faces, const double* const geometry[5]);
   // The unit normals and areas of b's faces, per direction (nx, ny, nz, area), computed once a
   // metrics (a moving grid makes new metrics, and with them new unit faces).
   const std::array<std::array<std::vector<double>, 4>, 3>& unitFaces(const FlowBlock& b);
@@ -38,9 +51,11 @@ class InviscidResidual {
   const FluxScheme& flux_;
   GasModel gas_;
   Reconstruction reconstruction_;
-  std::array<std::vector<double>, 10> states_;   // rho_l, u_l, v_l, w_l, p_l, then right
-  std::array<std::vector<double>, 5> geometry_;  // nx, ny, nz, area, vn_grid
+  std::array<std::vector<double>, 10> states_;  // rho_l, u_l, v_l, w_l, p_l, then right
+  std::vector<double> vn_grid_;                 // the batch's face normal speeds [V_inf]
   std::array<std::vector<double>, 5> fluxes_;
+  std::array<std::vector<double>, 5> fluxes_below_;  // across rows: the face row below's fluxes
+  std::array<std::vector<double>, 5> next_left_;     // across rows: the next face row's left states
 };
 
 }  // namespace gustwb::flow
