@@ -34,6 +34,7 @@
 #include <Eigen/Core>
 
 #include "flow/flow_block.hpp"
+#include "flow/flux_jacobian.hpp"
 
 namespace gustwb::flow {
 
@@ -67,6 +68,26 @@ class LuSgs {
   std::vector<Block> pivot_, lower_, upper_;
   std::vector<bool> pivot_is_inverse_;
 };
+
+// One neighbour's contribution 1/2 (lambda dQ_j - dF_j . S_ij), S_ij = sign * S_face, with
+// dF_j = A(Q_j) dQ_j the flux Jacobian of Q_j times dQ_j: its coefficients come from W_j alone,
+// so the sweep's chain from one cell's dQ to the next carries no division. Inline (here, not in
+// lusgs.cpp): it is the sweeps' inner kernel, and a call per neighbour cost a fifth of an
+// iteration.
+inline void LuSgs::addNeighbour(const FlowBlock& b, double rhs[5], long m_j, int d, std::size_t f,
+                                double sign) const {
+  const mesh::FaceVectors& S = b.metrics.faces[d];
+  const JacobianState state{b.W.v[0][m_j], b.W.v[1][m_j], b.W.v[2][m_j],
+                            b.W.v[3][m_j], b.W.v[4][m_j], b.Q.v[4][m_j]};
+  const double dq[5] = {b.dQ.v[0][m_j], b.dQ.v[1][m_j], b.dQ.v[2][m_j], b.dQ.v[3][m_j],
+                        b.dQ.v[4][m_j]};
+  double dF[5];
+  fluxJacobianTimes(state, sign * S.x[f], sign * S.y[f], sign * S.z[f], gamma_, dq, dF);
+  // Through a moving face the flux is F . S - Q G, so its change has the extra -G dQ.
+  const double G = b.grid_flux[d].empty() ? 0.0 : sign * b.grid_flux[d][f];
+  const double lam = lambda_[d][f];
+  for (int c = 0; c < 5; ++c) rhs[c] += 0.5 * ((lam + G) * dq[c] - dF[c]);
+}
 
 // Q from W (every cell), and W from Q (interior cells); the latter throws gustwb::Error naming
 // the block and cell when a density or pressure is not positive.
