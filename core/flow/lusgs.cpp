@@ -111,10 +111,13 @@ LuSgs::Block LuSgs::coupling(const FlowBlock& b, long m_j, int d, std::size_t f,
   return K;
 }
 
+// Line by line along the direction contiguous in memory, a (i, or j in a 2D block thin in i):
+// the same cells in the same order as a loop over k, j, i, but with an inner loop that is long
+// where i is thin (one cell a row made the 2D sweep pay a row's set-up for every cell).
 void LuSgs::sweepPoints(FlowBlock& b) {
-  auto faceOf = [&](int d, long i, long j, long k) {
-    return b.metrics.faces[d].index(std::size_t(i), std::size_t(j), std::size_t(k));
-  };
+  int a = 0;
+  while (a < 2 && b.thin[a]) ++a;
+  const std::array<int, 2> t{(a + 1) % 3, (a + 2) % 3};
   // The directions with fluxes, and each one's step between a cell's lower and upper face.
   int dirs[3], n_dirs = 0;
   std::array<std::size_t, 3> face_step{};
@@ -124,43 +127,59 @@ void LuSgs::sweepPoints(FlowBlock& b) {
     const auto& c = b.metrics.faces[d].count;
     face_step[std::size_t(d)] = d == 0 ? 1 : d == 1 ? c[0] : c[0] * c[1];
   }
+  const long n = b.cells[a];
+  // Line (l, c): its first cell, the lower face of that cell per direction, and whether the
+  // line has neighbours below and above across it (along a that is decided cell by cell).
+  struct Line {
+    long m0;
+    std::size_t face0[3];
+    bool lower[3], upper[3];
+  };
+  auto line = [&](long l, long c) {
+    std::array<long, 3> ijk{0, 0, 0};
+    ijk[std::size_t(t[0])] = l;
+    ijk[std::size_t(t[1])] = c;
+    Line L{b.index(ijk[0], ijk[1], ijk[2]), {}, {}, {}};
+    for (int k = 0; k < n_dirs; ++k) {
+      const int d = dirs[k];
+      L.face0[k] =
+          b.metrics.faces[d].index(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
+      L.lower[k] = d == a || ijk[std::size_t(d)] > 0;
+      L.upper[k] = d == a || ijk[std::size_t(d)] < b.cells[d] - 1;
+    }
+    return L;
+  };
 
   for (auto& v : b.dQ.v) std::fill(v.begin(), v.end(), 0.0);
   // Forward sweep.
-  for (long k = 0; k < b.cells[2]; ++k)
-    for (long j = 0; j < b.cells[1]; ++j) {
-      const long row = b.index(0, j, k);
-      std::size_t face[3];
-      for (int d = 0; d < 3; ++d) face[d] = faceOf(d, 0, j, k);
-      const std::array<long, 3> jk{0, j, k};
-      for (long i = 0; i < b.cells[0]; ++i) {
-        const long m = row + i;
+  for (long c = 0; c < b.cells[t[1]]; ++c)
+    for (long l = 0; l < b.cells[t[0]]; ++l) {
+      const Line L = line(l, c);
+      for (long i = 0; i < n; ++i) {
+        const long m = L.m0 + i;
         double rhs[5];
         for (int v = 0; v < 5; ++v) rhs[v] = -b.R.v[v][m];
-        for (int n = 0; n < n_dirs; ++n) {
-          const int d = dirs[n];
-          if ((d == 0 ? i : jk[std::size_t(d)]) == 0) continue;
-          addNeighbour(b, rhs, m - b.stride[d], d, face[d] + std::size_t(i), -1.0);
+        for (int k = 0; k < n_dirs; ++k) {
+          const int d = dirs[k];
+          if (!L.lower[k] || (d == a && i == 0)) continue;
+          addNeighbour(b, rhs, m - b.stride[d], d, L.face0[k] + std::size_t(i), -1.0);
         }
         const double inv = 1.0 / b.diagonal[std::size_t(m)];
         for (int v = 0; v < 5; ++v) b.dQ.v[v][m] = rhs[v] * inv;
       }
     }
   // Backward sweep.
-  for (long k = b.cells[2] - 1; k >= 0; --k)
-    for (long j = b.cells[1] - 1; j >= 0; --j) {
-      const long row = b.index(0, j, k);
-      std::size_t face[3];
-      for (int d = 0; d < 3; ++d) face[d] = faceOf(d, 0, j, k);
-      const std::array<long, 3> jk{0, j, k};
-      for (long i = b.cells[0] - 1; i >= 0; --i) {
-        const long m = row + i;
+  for (long c = b.cells[t[1]] - 1; c >= 0; --c)
+    for (long l = b.cells[t[0]] - 1; l >= 0; --l) {
+      const Line L = line(l, c);
+      for (long i = n - 1; i >= 0; --i) {
+        const long m = L.m0 + i;
         double rhs[5] = {0, 0, 0, 0, 0};
-        for (int n = 0; n < n_dirs; ++n) {
-          const int d = dirs[n];
-          if ((d == 0 ? i : jk[std::size_t(d)]) == b.cells[d] - 1) continue;
+        for (int k = 0; k < n_dirs; ++k) {
+          const int d = dirs[k];
+          if (!L.upper[k] || (d == a && i == n - 1)) continue;
           addNeighbour(b, rhs, m + b.stride[d], d,
-                       face[d] + std::size_t(i) + face_step[std::size_t(d)], 1.0);
+                       L.face0[k] + std::size_t(i) + face_step[std::size_t(d)], 1.0);
         }
         const double inv = 1.0 / b.diagonal[std::size_t(m)];
         for (int v = 0; v < 5; ++v) b.dQ.v[v][m] += rhs[v] * inv;
