@@ -1,6 +1,7 @@
 #include "flow/lusgs.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -111,14 +112,57 @@ LuSgs::Block LuSgs::coupling(const FlowBlock& b, long m_j, int d, std::size_t f,
   return K;
 }
 
+// The terms of n neighbours j = m_j0 + i across a line (i = 0 .. n - 1, faces f0 + i), each as
+// addNeighbour's: T_i = 1/2 ((lambda + G) dQ_j - A_j dQ_j . S_ij). They are final before the
+// line is swept (they lie in the line or plane before it), so one loop without a recurrence
+// computes them all, and the compiler vectorises it.
+void LuSgs::neighbourTerms(const FlowBlock& b, long m_j0, int d, std::size_t f0, double sign,
+                           long n, double* const T[5]) const {
+  const double *rho = b.W.v[0].data() + m_j0, *u = b.W.v[1].data() + m_j0,
+               *v = b.W.v[2].data() + m_j0, *w = b.W.v[3].data() + m_j0,
+               *p = b.W.v[4].data() + m_j0, *E = b.Q.v[4].data() + m_j0;
+  const double *dq0 = b.dQ.v[0].data() + m_j0, *dq1 = b.dQ.v[1].data() + m_j0,
+               *dq2 = b.dQ.v[2].data() + m_j0, *dq3 = b.dQ.v[3].data() + m_j0,
+               *dq4 = b.dQ.v[4].data() + m_j0;
+  const mesh::FaceVectors& S = b.metrics.faces[d];
+  const double *sx = S.x.data() + f0, *sy = S.y.data() + f0, *sz = S.z.data() + f0;
+  const double* lambda = lambda_[d].data() + f0;
+  const double* G = b.grid_flux[d].empty() ? nullptr : b.grid_flux[d].data() + f0;
+  double *T0 = T[0], *T1 = T[1], *T2 = T[2], *T3 = T[3], *T4 = T[4];
+  const double g = gamma_;
+  auto terms = [&](auto moving) {
+#pragma GCC ivdep
+    for (long i = 0; i < n; ++i) {
+      const JacobianState state{rho[i], u[i], v[i], w[i], p[i], E[i]};
+      const double dq[5] = {dq0[i], dq1[i], dq2[i], dq3[i], dq4[i]};
+      double dF[5];
+      fluxJacobianTimes(state, sign * sx[i], sign * sy[i], sign * sz[i], g, dq, dF);
+      const double Gi = moving ? sign * G[i] : 0.0;
+      const double lam = lambda[i];
+      T0[i] = 0.5 * ((lam + Gi) * dq[0] - dF[0]);
+      T1[i] = 0.5 * ((lam + Gi) * dq[1] - dF[1]);
+      T2[i] = 0.5 * ((lam + Gi) * dq[2] - dF[2]);
+      T3[i] = 0.5 * ((lam + Gi) * dq[3] - dF[3]);
+      T4[i] = 0.5 * ((lam + Gi) * dq[4] - dF[4]);
+    }
+  };
+  if (G)
+    terms(std::true_type{});
+  else
+    terms(std::false_type{});
+}
+
 // Line by line along the direction contiguous in memory, a (i, or j in a 2D block thin in i):
-// the same cells in the same order as a loop over k, j, i, but with an inner loop that is long
-// where i is thin (one cell a row made the 2D sweep pay a row's set-up for every cell).
+// the same cells in the same order as a loop over k, j, i. Only the neighbour along a is on the
+// sweep's recurrence; the neighbours across the line are final before it and are computed for
+// the whole line first (neighbourTerms), then added cell by cell in the order of the directions,
+// so that dQ is bitwise what the cell-by-cell sweep gives.
 void LuSgs::sweepPoints(FlowBlock& b) {
   int a = 0;
   while (a < 2 && b.thin[a]) ++a;
   const std::array<int, 2> t{(a + 1) % 3, (a + 2) % 3};
-  // The directions with fluxes, and each one's step between a cell's lower and upper face.
+  // The directions with fluxes (a first: it is the first that is not thin), and each one's
+  // step between a cell's lower and upper face.
   int dirs[3], n_dirs = 0;
   std::array<std::size_t, 3> face_step{};
   for (int d = 0; d < 3; ++d) {
@@ -128,8 +172,10 @@ void LuSgs::sweepPoints(FlowBlock& b) {
     face_step[std::size_t(d)] = d == 0 ? 1 : d == 1 ? c[0] : c[0] * c[1];
   }
   const long n = b.cells[a];
+  for (auto& direction : across_)
+    for (auto& v : direction) v.resize(std::size_t(n));
   // Line (l, c): its first cell, the lower face of that cell per direction, and whether the
-  // line has neighbours below and above across it (along a that is decided cell by cell).
+  // line has neighbours below and above across it.
   struct Line {
     long m0;
     std::size_t face0[3];
@@ -144,10 +190,14 @@ void LuSgs::sweepPoints(FlowBlock& b) {
       const int d = dirs[k];
       L.face0[k] =
           b.metrics.faces[d].index(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
-      L.lower[k] = d == a || ijk[std::size_t(d)] > 0;
-      L.upper[k] = d == a || ijk[std::size_t(d)] < b.cells[d] - 1;
+      L.lower[k] = ijk[std::size_t(d)] > 0;
+      L.upper[k] = ijk[std::size_t(d)] < b.cells[d] - 1;
     }
     return L;
+  };
+  auto across = [&](int k) {
+    auto& T = across_[std::size_t(k - 1)];
+    return std::array<double*, 5>{T[0].data(), T[1].data(), T[2].data(), T[3].data(), T[4].data()};
   };
 
   for (auto& v : b.dQ.v) std::fill(v.begin(), v.end(), 0.0);
@@ -155,15 +205,18 @@ void LuSgs::sweepPoints(FlowBlock& b) {
   for (long c = 0; c < b.cells[t[1]]; ++c)
     for (long l = 0; l < b.cells[t[0]]; ++l) {
       const Line L = line(l, c);
+      for (int k = 1; k < n_dirs; ++k)
+        if (L.lower[k])
+          neighbourTerms(b, L.m0 - b.stride[dirs[k]], dirs[k], L.face0[k], -1.0, n,
+                         across(k).data());
       for (long i = 0; i < n; ++i) {
         const long m = L.m0 + i;
         double rhs[5];
         for (int v = 0; v < 5; ++v) rhs[v] = -b.R.v[v][m];
-        for (int k = 0; k < n_dirs; ++k) {
-          const int d = dirs[k];
-          if (!L.lower[k] || (d == a && i == 0)) continue;
-          addNeighbour(b, rhs, m - b.stride[d], d, L.face0[k] + std::size_t(i), -1.0);
-        }
+        if (i > 0) addNeighbour(b, rhs, m - 1, a, L.face0[0] + std::size_t(i), -1.0);
+        for (int k = 1; k < n_dirs; ++k)
+          if (L.lower[k])
+            for (int v = 0; v < 5; ++v) rhs[v] += across_[std::size_t(k - 1)][v][std::size_t(i)];
         const double inv = 1.0 / b.diagonal[std::size_t(m)];
         for (int v = 0; v < 5; ++v) b.dQ.v[v][m] = rhs[v] * inv;
       }
@@ -172,15 +225,17 @@ void LuSgs::sweepPoints(FlowBlock& b) {
   for (long c = b.cells[t[1]] - 1; c >= 0; --c)
     for (long l = b.cells[t[0]] - 1; l >= 0; --l) {
       const Line L = line(l, c);
+      for (int k = 1; k < n_dirs; ++k)
+        if (L.upper[k])
+          neighbourTerms(b, L.m0 + b.stride[dirs[k]], dirs[k],
+                         L.face0[k] + face_step[std::size_t(dirs[k])], 1.0, n, across(k).data());
       for (long i = n - 1; i >= 0; --i) {
         const long m = L.m0 + i;
         double rhs[5] = {0, 0, 0, 0, 0};
-        for (int k = 0; k < n_dirs; ++k) {
-          const int d = dirs[k];
-          if (!L.upper[k] || (d == a && i == n - 1)) continue;
-          addNeighbour(b, rhs, m + b.stride[d], d,
-                       L.face0[k] + std::size_t(i) + face_step[std::size_t(d)], 1.0);
-        }
+        if (i < n - 1) addNeighbour(b, rhs, m + 1, a, L.face0[0] + std::size_t(i) + 1, 1.0);
+        for (int k = 1; k < n_dirs; ++k)
+          if (L.upper[k])
+            for (int v = 0; v < 5; ++v) rhs[v] += across_[std::size_t(k - 1)][v][std::size_t(i)];
         const double inv = 1.0 / b.diagonal[std::size_t(m)];
         for (int v = 0; v < 5; ++v) b.dQ.v[v][m] += rhs[v] * inv;
       }

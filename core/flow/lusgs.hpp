@@ -55,12 +55,19 @@ class LuSgs {
   // S_ij = sign * S_f the face vector out of the cell towards j.
   void addNeighbour(const FlowBlock& b, double rhs[5], long m_j, int d, std::size_t f,
                     double sign) const;
+  // addNeighbour's terms of n neighbours m_j0 + i through faces f0 + i of direction d, into
+  // T[0..4][i] (the point sweeps' neighbours across a line, all at once).
+  void neighbourTerms(const FlowBlock& b, long m_j0, int d, std::size_t f0, double sign, long n,
+                      double* const T[5]) const;
   // K_ij itself (the line sweeps' off-diagonal block).
   Block coupling(const FlowBlock& b, long m_j, int d, std::size_t f, double sign) const;
 
   double gamma_;
   std::array<std::vector<double>, 3> lambda_;  // spectral radius of every face, per direction
   std::vector<double> sound_;                  // speed of sound of every cell
+  // The point sweeps' terms of the neighbours across the line being swept, per direction
+  // after the contiguous one, per variable, per cell of the line.
+  std::array<std::array<std::vector<double>, 5>, 2> across_;
   // The line sweeps' block LU factors, one set per interior cell (in line order), from the
   // forward sweep for the backward one: (D + T) = lower-triangular blocks (K to the previous cell,
   // pivot) times unit upper ones (pivot^-1 K to the next cell). A pivot is held as its own L U
