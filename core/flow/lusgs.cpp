@@ -54,51 +54,99 @@ void LuSgs::solve(FlowBlock& b, double cfl, double omega) {
     sweepPoints(b);
 }
 
+const std::array<std::vector<double>, 3>& LuSgs::faceAreas(const FlowBlock& b) {
+  FaceAreas* cache = nullptr;
+  for (FaceAreas& a : areas_)
+    if (a.block == &b) cache = &a;
+  if (!cache) cache = &areas_.emplace_back(FaceAreas{&b, 0, {}});
+  if (cache->metrics_id == b.metrics.id) return cache->area;
+  for (int d = 0; d < 3; ++d) {
+    const mesh::FaceVectors& S = b.metrics.faces[d];
+    auto& area = cache->area[std::size_t(d)];
+    area.resize(S.x.size());
+    for (std::size_t f = 0; f < S.x.size(); ++f)
+      area[f] = std::sqrt(S.x[f] * S.x[f] + S.y[f] * S.y[f] + S.z[f] * S.z[f]);
+  }
+  cache->metrics_id = b.metrics.id;
+  return cache->area;
+}
+
+// Face by face and cell by cell in rows along the direction contiguous in memory (as the
+// sweeps), so that the loops run long and vectorise where i is thin.
 void LuSgs::spectralRadiiAndDiagonal(FlowBlock& b, double cfl, double omega) {
   const double g = gamma_;
+  int a = 0;
+  while (a < 2 && b.thin[a]) ++a;
+  const std::array<int, 2> t{(a + 1) % 3, (a + 2) % 3};
   // The speed of sound of every cell (halos included), once.
   sound_.resize(b.size());
-  for (std::size_t m = 0; m < b.size(); ++m)
-    sound_[m] = b.W.v[0][m] > 0.0 ? std::sqrt(g * b.W.v[4][m] / b.W.v[0][m]) : 0.0;
+  {
+    const double *rho = b.W.v[0].data(), *p = b.W.v[4].data();
+    double* sound = sound_.data();
+    const std::size_t n = b.size();
+    for (std::size_t m = 0; m < n; ++m)
+      sound[m] = rho[m] > 0.0 ? std::sqrt(g * p[m] / rho[m]) : 0.0;
+  }
+  const auto& areas = faceAreas(b);
   // Spectral radii of every face from the mean of its two cells.
   for (int d = 0; d < 3; ++d) {
     const mesh::FaceVectors& S = b.metrics.faces[d];
     lambda_[d].assign(S.x.size(), 0.0);
     if (b.thin[d]) continue;
-    const bool moving = !b.grid_flux[d].empty();
-    for (std::size_t k = 0; k < S.count[2]; ++k)
-      for (std::size_t j = 0; j < S.count[1]; ++j)
-        for (std::size_t i = 0; i < S.count[0]; ++i) {
-          std::array<long, 3> hi{long(i), long(j), long(k)};
-          std::array<long, 3> lo = hi;
-          lo[d] -= 1;
-          const long l = b.index(lo[0], lo[1], lo[2]), r = b.index(hi[0], hi[1], hi[2]);
-          const std::size_t f = S.index(i, j, k);
-          const double u = 0.5 * (b.W.v[1][l] + b.W.v[1][r]), v = 0.5 * (b.W.v[2][l] + b.W.v[2][r]),
-                       w = 0.5 * (b.W.v[3][l] + b.W.v[3][r]);
-          const double a = 0.5 * (sound_[std::size_t(l)] + sound_[std::size_t(r)]);
-          const double area = std::sqrt(S.x[f] * S.x[f] + S.y[f] * S.y[f] + S.z[f] * S.z[f]);
-          const double G = moving ? b.grid_flux[d][f] : 0.0;
-          lambda_[d][f] = std::abs(u * S.x[f] + v * S.y[f] + w * S.z[f] - G) + a * area +
-                          (b.viscous_lambda[d].empty() ? 0.0 : b.viscous_lambda[d][f]);
+    const long s = b.stride[d];
+    const double* G = b.grid_flux[d].empty() ? nullptr : b.grid_flux[d].data();
+    const double* viscous = b.viscous_lambda[d].empty() ? nullptr : b.viscous_lambda[d].data();
+    const double *u = b.W.v[1].data(), *v = b.W.v[2].data(), *w = b.W.v[3].data();
+    const double* sound = sound_.data();
+    const double* area = areas[std::size_t(d)].data();
+    double* lambda = lambda_[d].data();
+    const long n = long(S.count[std::size_t(a)]);
+    for (std::size_t c = 0; c < S.count[std::size_t(t[1])]; ++c)
+      for (std::size_t l = 0; l < S.count[std::size_t(t[0])]; ++l) {
+        std::array<std::size_t, 3> ijk{0, 0, 0};
+        ijk[std::size_t(t[0])] = l;
+        ijk[std::size_t(t[1])] = c;
+        const std::size_t f0 = S.index(ijk[0], ijk[1], ijk[2]);
+        const long r0 = b.index(long(ijk[0]), long(ijk[1]), long(ijk[2])), l0 = r0 - s;
+#pragma GCC ivdep
+        for (long i = 0; i < n; ++i) {
+          const std::size_t f = f0 + std::size_t(i);
+          const long l_ = l0 + i, r_ = r0 + i;
+          const double uf = 0.5 * (u[l_] + u[r_]), vf = 0.5 * (v[l_] + v[r_]),
+                       wf = 0.5 * (w[l_] + w[r_]);
+          const double af = 0.5 * (sound[l_] + sound[r_]);
+          const double Gf = G ? G[f] : 0.0;
+          lambda[f] = std::abs(uf * S.x[f] + vf * S.y[f] + wf * S.z[f] - Gf) + af * area[f] +
+                      (viscous ? viscous[f] : 0.0);
         }
-  }
-  const bool unsteady = !b.time_diagonal.empty();
-  for (long k = 0; k < b.cells[2]; ++k)
-    for (long j = 0; j < b.cells[1]; ++j)
-      for (long i = 0; i < b.cells[0]; ++i) {
-        double sum = 0.0;
-        for (int d = 0; d < 3; ++d) {
-          if (b.thin[d]) continue;
-          std::array<long, 3> up{i, j, k};
-          up[d] += 1;
-          const auto& S = b.metrics.faces[d];
-          sum += lambda_[d][S.index(std::size_t(i), std::size_t(j), std::size_t(k))] +
-                 lambda_[d][S.index(std::size_t(up[0]), std::size_t(up[1]), std::size_t(up[2]))];
-        }
-        const std::size_t m = std::size_t(b.index(i, j, k));
-        b.diagonal[m] = 0.5 * sum * (1.0 / cfl + omega) + (unsteady ? b.time_diagonal[m] : 0.0);
       }
+  }
+  // D_i: the half sum of the spectral radii of the cell's faces, per direction lower plus upper.
+  const bool unsteady = !b.time_diagonal.empty();
+  const double scale = 1.0 / cfl + omega;
+  const long n = b.cells[a];
+  for (long c = 0; c < b.cells[t[1]]; ++c)
+    for (long l = 0; l < b.cells[t[0]]; ++l) {
+      std::array<long, 3> ijk{0, 0, 0};
+      ijk[std::size_t(t[0])] = l;
+      ijk[std::size_t(t[1])] = c;
+      const long m0 = b.index(ijk[0], ijk[1], ijk[2]);
+      double* D = b.diagonal.data() + m0;
+      std::fill_n(D, n, 0.0);
+      for (int d = 0; d < 3; ++d) {
+        if (b.thin[d]) continue;
+        const auto& S = b.metrics.faces[d];
+        std::array<std::size_t, 3> up{std::size_t(ijk[0]), std::size_t(ijk[1]),
+                                      std::size_t(ijk[2])};
+        up[std::size_t(d)] += 1;
+        const double* lo = lambda_[d].data() +
+                           S.index(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
+        const double* hi = lambda_[d].data() + S.index(up[0], up[1], up[2]);
+        for (long i = 0; i < n; ++i) D[i] += lo[i] + hi[i];
+      }
+      const double* time = unsteady ? b.time_diagonal.data() + m0 : nullptr;
+      for (long i = 0; i < n; ++i) D[i] = 0.5 * D[i] * scale + (time ? time[i] : 0.0);
+    }
 }
 
 LuSgs::Block LuSgs::coupling(const FlowBlock& b, long m_j, int d, std::size_t f,
