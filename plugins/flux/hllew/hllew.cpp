@@ -29,6 +29,7 @@
 #include "gustwb/euler_flux.hpp"
 #include "gustwb/flux_scheme.hpp"
 #include "gustwb/plugin_abi.hpp"
+#include "gustwb/vector_kernel.hpp"
 
 namespace {
 
@@ -54,9 +55,16 @@ class Hllew final : public gustwb::FluxScheme {
 
   void flux(const gustwb::GasModel& gas, const gustwb::FaceStates& in,
             const gustwb::FaceFluxes& out) const override {
+    hllewFluxes(gas.gamma, fix_.in(gas), switch_, j0_, in, out);
+  }
+
+ private:
+  // The batch: Roe's flux and the HLLEW blend of the faces with an entropy jump above j0.
+  GUSTWB_VECTOR_KERNEL static void hllewFluxes(double gamma, const gustwb::euler::EntropyFix& fix,
+                                               double switch_, double j0_,
+                                               const gustwb::FaceStates& in,
+                                               const gustwb::FaceFluxes& out) {
     using namespace gustwb::euler;
-    const double gamma = gas.gamma;
-    const EntropyFix fix = fix_.in(gas);
     // Roe's flux on every face first (one vectorised loop), then the faces whose entropy jump
     // may exceed j0 again, blended. The jump's bound, multiplied out:
     // |dp| rho_min + gamma |drho| p_min <= j0 p_min rho_min.
@@ -87,7 +95,6 @@ class Hllew final : public gustwb::FluxScheme {
     }
   }
 
- private:
   double switch_;                  // relative entropy jump for the full HLLEW flux, j1
   double j0_;                      // ... and below which the flux is Roe's
   gustwb::euler::EntropyFix fix_;  // of the Roe part

@@ -11,6 +11,7 @@
 #include "gustwb/euler_flux.hpp"
 #include "gustwb/flux_scheme.hpp"
 #include "gustwb/plugin_abi.hpp"
+#include "gustwb/vector_kernel.hpp"
 
 namespace {
 
@@ -27,10 +28,15 @@ class Roe final : public gustwb::FluxScheme {
 
   void flux(const gustwb::GasModel& gas, const gustwb::FaceStates& in,
             const gustwb::FaceFluxes& out) const override {
-    gustwb::euler::roeFluxes(in, out, gas.gamma, fix_.in(gas), "roe");
+    roeBatch(gas.gamma, fix_.in(gas), in, out);
   }
 
  private:
+  GUSTWB_VECTOR_KERNEL static void roeBatch(double gamma, const gustwb::euler::EntropyFix& fix,
+                                            const gustwb::FaceStates& in,
+                                            const gustwb::FaceFluxes& out) {
+    gustwb::euler::roeFluxes(in, out, gamma, fix, "roe");
+  }
   gustwb::euler::EntropyFix fix_;
 };
 
