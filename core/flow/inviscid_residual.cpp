@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gustwb/vector_kernel.hpp"
+
 namespace gustwb::flow {
 
 InviscidResidual::InviscidResidual(const FluxScheme& flux, GasModel gas,
@@ -95,8 +97,8 @@ void InviscidResidual::callFlux(std::size_t faces, const double* const geometry[
 
 // Along the contiguous direction a: a batch is a grid line along a, its cells and faces
 // contiguous in memory.
-void InviscidResidual::computeAlongLines(FlowBlock& b, int a,
-                                         const std::array<std::vector<double>, 4>& u) {
+GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAlongLines(
+    FlowBlock& b, int a, const std::array<std::vector<double>, 4>& u) {
   const long n = b.cells[a];
   const std::size_t faces = std::size_t(n + 1);
   resize(faces);
@@ -155,8 +157,8 @@ void InviscidResidual::computeAlongLines(FlowBlock& b, int a,
 // row m and (kept for the next row) the left states of face row m + 1, and the fluxes of the
 // face row below are kept to close cell row m - 1, so that every value is computed once and
 // the arithmetic is the line-wise one's, in the same order.
-void InviscidResidual::computeAcrossRows(FlowBlock& b, int d, int a,
-                                         const std::array<std::vector<double>, 4>& u) {
+GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAcrossRows(
+    FlowBlock& b, int d, int a, const std::array<std::vector<double>, 4>& u) {
   const int e = 3 - d - a;  // the third direction, across the rows
   const long ni = b.cells[a], n = b.cells[d];
   resize(std::size_t(kRowBatch));

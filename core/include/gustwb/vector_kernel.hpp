@@ -5,8 +5,10 @@
 // on the machine. Empty where the build already targets AVX2 (-march=native on such a machine),
 // on other compilers and on other architectures.
 //
-// On the NACA 0012 grid (16384 cells, HLLEW) the AVX2 clone of the flux makes the inviscid
-// residual 0.68 times as dear as the SSE2 one (tests/bench/bench_flow.cpp).
+// On the NACA 0012 grid (16384 cells, HLLEW) the AVX2 clones of the flux and of the residual's
+// reconstruction make the inviscid residual 0.57 times as dear as the SSE2 ones
+// (tests/bench/bench_flow.cpp). Measure before marking a kernel: LU-SGS's spectral radii, cloned,
+// made the sweep pair 1.7 times as dear on this machine's EPYC, and are not marked.
 #pragma once
 
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__AVX2__)
