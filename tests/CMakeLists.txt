@@ -30,6 +30,7 @@ target_compile_definitions(gustwb_test_support PUBLIC
 
 add_executable(unit_tests
   unit/welch_psd_test.cpp
+  unit/flow_block_lines_test.cpp
   unit/gust_profiles_test.cpp
   unit/gust_file_test.cpp
   unit/frequency_response_test.cpp

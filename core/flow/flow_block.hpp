@@ -90,7 +90,33 @@ struct FlowBlock {
   double volume(long i, long j, long k) const {
     return metrics.volume[metrics.cell(std::size_t(i), std::size_t(j), std::size_t(k))];
   }
+  // The direction contiguous in memory: i, or the first after it that is not thin (j in a 2D
+  // block thin in i). The directions before it have one cell and no halos, so its stride is 1,
+  // and so is the step along it between the faces of any direction.
+  int contiguous() const {
+    int a = 0;
+    while (a < 2 && thin[std::size_t(a)]) ++a;
+    return a;
+  }
 };
+
+// Calls line(ijk) with the first cell (ijk[a] = 0) of every line of interior cells along the
+// contiguous direction a, in memory order (reversed: backwards): the kernels' loops run along a,
+// long and with unit stride, also where i is thin (a loop over k, j, i would have one cell in its
+// inner loop).
+template <class Line>
+void forEachLine(const FlowBlock& b, Line&& line, bool reversed = false) {
+  const int a = b.contiguous();
+  const std::size_t t0 = std::size_t(a + 1) % 3, t1 = std::size_t(a + 2) % 3;
+  const long n0 = b.cells[t0], n1 = b.cells[t1];
+  for (long c_ = 0; c_ < n1; ++c_)
+    for (long l_ = 0; l_ < n0; ++l_) {
+      std::array<long, 3> ijk{0, 0, 0};
+      ijk[t0] = reversed ? n0 - 1 - l_ : l_;
+      ijk[t1] = reversed ? n1 - 1 - c_ : c_;
+      line(ijk);
+    }
+}
 
 // Sets up the block from its grid: metrics, strides, storage, and the thin directions (a
 // direction one cell thick must be an extrusion: its two faces equal and opposite).

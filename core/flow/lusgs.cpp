@@ -25,24 +25,30 @@ void conservedFromPrimitive(FlowBlock& b, double gamma) {
 }
 
 void primitiveFromConserved(FlowBlock& b, double gamma) {
-  for (long k = 0; k < b.cells[2]; ++k)
-    for (long j = 0; j < b.cells[1]; ++j)
-      for (long i = 0; i < b.cells[0]; ++i) {
-        const long m = b.index(i, j, k);
-        const double rho = b.Q.v[0][m];
-        const double u = b.Q.v[1][m] / rho, v = b.Q.v[2][m] / rho, w = b.Q.v[3][m] / rho;
-        const double p = (gamma - 1.0) * (b.Q.v[4][m] - 0.5 * rho * (u * u + v * v + w * w));
-        if (!(rho > 0.0 && p > 0.0))
-          throw Error(
-              fmt::format("flow solver: block '{}' cell ({}, {}, {}) has density {:.4g} "
-                          "and pressure {:.4g}: the solution has diverged there",
-                          b.name, i + 1, j + 1, k + 1, rho, p));
-        b.W.v[0][m] = rho;
-        b.W.v[1][m] = u;
-        b.W.v[2][m] = v;
-        b.W.v[3][m] = w;
-        b.W.v[4][m] = p;
+  const int a = b.contiguous();
+  const long n = b.cells[a];
+  forEachLine(b, [&](const std::array<long, 3>& ijk) {
+    const long m0 = b.index(ijk[0], ijk[1], ijk[2]);
+    for (long i = 0; i < n; ++i) {
+      const long m = m0 + i;
+      const double rho = b.Q.v[0][m];
+      const double u = b.Q.v[1][m] / rho, v = b.Q.v[2][m] / rho, w = b.Q.v[3][m] / rho;
+      const double p = (gamma - 1.0) * (b.Q.v[4][m] - 0.5 * rho * (u * u + v * v + w * w));
+      if (!(rho > 0.0 && p > 0.0)) {
+        std::array<long, 3> at = ijk;
+        at[std::size_t(a)] = i;
+        throw Error(
+            fmt::format("flow solver: block '{}' cell ({}, {}, {}) has density {:.4g} "
+                        "and pressure {:.4g}: the solution has diverged there",
+                        b.name, at[0] + 1, at[1] + 1, at[2] + 1, rho, p));
       }
+      b.W.v[0][m] = rho;
+      b.W.v[1][m] = u;
+      b.W.v[2][m] = v;
+      b.W.v[3][m] = w;
+      b.W.v[4][m] = p;
+    }
+  });
 }
 
 void LuSgs::solve(FlowBlock& b, double cfl, double omega) {
@@ -54,29 +60,11 @@ void LuSgs::solve(FlowBlock& b, double cfl, double omega) {
     sweepPoints(b);
 }
 
-const std::array<std::vector<double>, 3>& LuSgs::faceAreas(const FlowBlock& b) {
-  FaceAreas* cache = nullptr;
-  for (FaceAreas& a : areas_)
-    if (a.block == &b) cache = &a;
-  if (!cache) cache = &areas_.emplace_back(FaceAreas{&b, 0, {}});
-  if (cache->metrics_id == b.metrics.id) return cache->area;
-  for (int d = 0; d < 3; ++d) {
-    const mesh::FaceVectors& S = b.metrics.faces[d];
-    auto& area = cache->area[std::size_t(d)];
-    area.resize(S.x.size());
-    for (std::size_t f = 0; f < S.x.size(); ++f)
-      area[f] = std::sqrt(S.x[f] * S.x[f] + S.y[f] * S.y[f] + S.z[f] * S.z[f]);
-  }
-  cache->metrics_id = b.metrics.id;
-  return cache->area;
-}
-
 // Face by face and cell by cell in rows along the direction contiguous in memory (as the
 // sweeps), so that the loops run long and vectorise where i is thin.
 void LuSgs::spectralRadiiAndDiagonal(FlowBlock& b, double cfl, double omega) {
   const double g = gamma_;
-  int a = 0;
-  while (a < 2 && b.thin[a]) ++a;
+  const int a = b.contiguous();
   const std::array<int, 2> t{(a + 1) % 3, (a + 2) % 3};
   // The speed of sound of every cell (halos included), once.
   sound_.resize(b.size());
@@ -87,7 +75,6 @@ void LuSgs::spectralRadiiAndDiagonal(FlowBlock& b, double cfl, double omega) {
     for (std::size_t m = 0; m < n; ++m)
       sound[m] = rho[m] > 0.0 ? std::sqrt(g * p[m] / rho[m]) : 0.0;
   }
-  const auto& areas = faceAreas(b);
   // Spectral radii of every face from the mean of its two cells.
   for (int d = 0; d < 3; ++d) {
     const mesh::FaceVectors& S = b.metrics.faces[d];
@@ -98,7 +85,7 @@ void LuSgs::spectralRadiiAndDiagonal(FlowBlock& b, double cfl, double omega) {
     const double* viscous = b.viscous_lambda[d].empty() ? nullptr : b.viscous_lambda[d].data();
     const double *u = b.W.v[1].data(), *v = b.W.v[2].data(), *w = b.W.v[3].data();
     const double* sound = sound_.data();
-    const double* area = areas[std::size_t(d)].data();
+    const double* area = S.area.data();
     double* lambda = lambda_[d].data();
     const long n = long(S.count[std::size_t(a)]);
     for (std::size_t c = 0; c < S.count[std::size_t(t[1])]; ++c)
@@ -108,45 +95,49 @@ void LuSgs::spectralRadiiAndDiagonal(FlowBlock& b, double cfl, double omega) {
         ijk[std::size_t(t[1])] = c;
         const std::size_t f0 = S.index(ijk[0], ijk[1], ijk[2]);
         const long r0 = b.index(long(ijk[0]), long(ijk[1]), long(ijk[2])), l0 = r0 - s;
+        // Without a branch in the loop (a load under a condition keeps it scalar): a version
+        // a grid motion, and the viscous radius added after, as the sum's last term.
+        auto radii = [&](auto moving) {
 #pragma GCC ivdep
-        for (long i = 0; i < n; ++i) {
-          const std::size_t f = f0 + std::size_t(i);
-          const long l_ = l0 + i, r_ = r0 + i;
-          const double uf = 0.5 * (u[l_] + u[r_]), vf = 0.5 * (v[l_] + v[r_]),
-                       wf = 0.5 * (w[l_] + w[r_]);
-          const double af = 0.5 * (sound[l_] + sound[r_]);
-          const double Gf = G ? G[f] : 0.0;
-          lambda[f] = std::abs(uf * S.x[f] + vf * S.y[f] + wf * S.z[f] - Gf) + af * area[f] +
-                      (viscous ? viscous[f] : 0.0);
-        }
+          for (long i = 0; i < n; ++i) {
+            const std::size_t f = f0 + std::size_t(i);
+            const long l_ = l0 + i, r_ = r0 + i;
+            const double uf = 0.5 * (u[l_] + u[r_]), vf = 0.5 * (v[l_] + v[r_]),
+                         wf = 0.5 * (w[l_] + w[r_]);
+            const double af = 0.5 * (sound[l_] + sound[r_]);
+            const double Gf = moving ? G[f] : 0.0;
+            lambda[f] = std::abs(uf * S.x[f] + vf * S.y[f] + wf * S.z[f] - Gf) + af * area[f];
+          }
+        };
+        if (G)
+          radii(std::true_type{});
+        else
+          radii(std::false_type{});
+        if (viscous)
+          for (long i = 0; i < n; ++i) lambda[f0 + std::size_t(i)] += viscous[f0 + std::size_t(i)];
       }
   }
   // D_i: the half sum of the spectral radii of the cell's faces, per direction lower plus upper.
   const bool unsteady = !b.time_diagonal.empty();
   const double scale = 1.0 / cfl + omega;
   const long n = b.cells[a];
-  for (long c = 0; c < b.cells[t[1]]; ++c)
-    for (long l = 0; l < b.cells[t[0]]; ++l) {
-      std::array<long, 3> ijk{0, 0, 0};
-      ijk[std::size_t(t[0])] = l;
-      ijk[std::size_t(t[1])] = c;
-      const long m0 = b.index(ijk[0], ijk[1], ijk[2]);
-      double* D = b.diagonal.data() + m0;
-      std::fill_n(D, n, 0.0);
-      for (int d = 0; d < 3; ++d) {
-        if (b.thin[d]) continue;
-        const auto& S = b.metrics.faces[d];
-        std::array<std::size_t, 3> up{std::size_t(ijk[0]), std::size_t(ijk[1]),
-                                      std::size_t(ijk[2])};
-        up[std::size_t(d)] += 1;
-        const double* lo = lambda_[d].data() +
-                           S.index(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
-        const double* hi = lambda_[d].data() + S.index(up[0], up[1], up[2]);
-        for (long i = 0; i < n; ++i) D[i] += lo[i] + hi[i];
-      }
-      const double* time = unsteady ? b.time_diagonal.data() + m0 : nullptr;
-      for (long i = 0; i < n; ++i) D[i] = 0.5 * D[i] * scale + (time ? time[i] : 0.0);
+  forEachLine(b, [&](const std::array<long, 3>& ijk) {
+    const long m0 = b.index(ijk[0], ijk[1], ijk[2]);
+    double* D = b.diagonal.data() + m0;
+    std::fill_n(D, n, 0.0);
+    for (int d = 0; d < 3; ++d) {
+      if (b.thin[d]) continue;
+      const auto& S = b.metrics.faces[d];
+      std::array<std::size_t, 3> up{std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2])};
+      up[std::size_t(d)] += 1;
+      const double* lo = lambda_[d].data() +
+                         S.index(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
+      const double* hi = lambda_[d].data() + S.index(up[0], up[1], up[2]);
+      for (long i = 0; i < n; ++i) D[i] += lo[i] + hi[i];
     }
+    const double* time = unsteady ? b.time_diagonal.data() + m0 : nullptr;
+    for (long i = 0; i < n; ++i) D[i] = 0.5 * D[i] * scale + (time ? time[i] : 0.0);
+  });
 }
 
 LuSgs::Block LuSgs::coupling(const FlowBlock& b, long m_j, int d, std::size_t f,
@@ -206,9 +197,7 @@ void LuSgs::neighbourTerms(const FlowBlock& b, long m_j0, int d, std::size_t f0,
 // the whole line first (neighbourTerms), then added cell by cell in the order of the directions,
 // so that dQ is bitwise what the cell-by-cell sweep gives.
 void LuSgs::sweepPoints(FlowBlock& b) {
-  int a = 0;
-  while (a < 2 && b.thin[a]) ++a;
-  const std::array<int, 2> t{(a + 1) % 3, (a + 2) % 3};
+  const int a = b.contiguous();
   // The directions with fluxes (a first: it is the first that is not thin), and each one's
   // step between a cell's lower and upper face.
   int dirs[3], n_dirs = 0;
@@ -222,17 +211,14 @@ void LuSgs::sweepPoints(FlowBlock& b) {
   const long n = b.cells[a];
   for (auto& direction : across_)
     for (auto& v : direction) v.resize(std::size_t(n));
-  // Line (l, c): its first cell, the lower face of that cell per direction, and whether the
-  // line has neighbours below and above across it.
+  // The line from cell ijk: its first cell, the lower face of that cell per direction, and
+  // whether the line has neighbours below and above across it.
   struct Line {
     long m0;
     std::size_t face0[3];
     bool lower[3], upper[3];
   };
-  auto line = [&](long l, long c) {
-    std::array<long, 3> ijk{0, 0, 0};
-    ijk[std::size_t(t[0])] = l;
-    ijk[std::size_t(t[1])] = c;
+  auto line = [&](const std::array<long, 3>& ijk) {
     Line L{b.index(ijk[0], ijk[1], ijk[2]), {}, {}, {}};
     for (int k = 0; k < n_dirs; ++k) {
       const int d = dirs[k];
@@ -250,44 +236,44 @@ void LuSgs::sweepPoints(FlowBlock& b) {
 
   for (auto& v : b.dQ.v) std::fill(v.begin(), v.end(), 0.0);
   // Forward sweep.
-  for (long c = 0; c < b.cells[t[1]]; ++c)
-    for (long l = 0; l < b.cells[t[0]]; ++l) {
-      const Line L = line(l, c);
+  forEachLine(b, [&](const std::array<long, 3>& ijk) {
+    const Line L = line(ijk);
+    for (int k = 1; k < n_dirs; ++k)
+      if (L.lower[k])
+        neighbourTerms(b, L.m0 - b.stride[dirs[k]], dirs[k], L.face0[k], -1.0, n, across(k).data());
+    for (long i = 0; i < n; ++i) {
+      const long m = L.m0 + i;
+      double rhs[5];
+      for (int v = 0; v < 5; ++v) rhs[v] = -b.R.v[v][m];
+      if (i > 0) addNeighbour(b, rhs, m - 1, a, L.face0[0] + std::size_t(i), -1.0);
       for (int k = 1; k < n_dirs; ++k)
         if (L.lower[k])
-          neighbourTerms(b, L.m0 - b.stride[dirs[k]], dirs[k], L.face0[k], -1.0, n,
-                         across(k).data());
-      for (long i = 0; i < n; ++i) {
-        const long m = L.m0 + i;
-        double rhs[5];
-        for (int v = 0; v < 5; ++v) rhs[v] = -b.R.v[v][m];
-        if (i > 0) addNeighbour(b, rhs, m - 1, a, L.face0[0] + std::size_t(i), -1.0);
-        for (int k = 1; k < n_dirs; ++k)
-          if (L.lower[k])
-            for (int v = 0; v < 5; ++v) rhs[v] += across_[std::size_t(k - 1)][v][std::size_t(i)];
-        const double inv = 1.0 / b.diagonal[std::size_t(m)];
-        for (int v = 0; v < 5; ++v) b.dQ.v[v][m] = rhs[v] * inv;
-      }
+          for (int v = 0; v < 5; ++v) rhs[v] += across_[std::size_t(k - 1)][v][std::size_t(i)];
+      const double inv = 1.0 / b.diagonal[std::size_t(m)];
+      for (int v = 0; v < 5; ++v) b.dQ.v[v][m] = rhs[v] * inv;
     }
+  });
   // Backward sweep.
-  for (long c = b.cells[t[1]] - 1; c >= 0; --c)
-    for (long l = b.cells[t[0]] - 1; l >= 0; --l) {
-      const Line L = line(l, c);
-      for (int k = 1; k < n_dirs; ++k)
-        if (L.upper[k])
-          neighbourTerms(b, L.m0 + b.stride[dirs[k]], dirs[k],
-                         L.face0[k] + face_step[std::size_t(dirs[k])], 1.0, n, across(k).data());
-      for (long i = n - 1; i >= 0; --i) {
-        const long m = L.m0 + i;
-        double rhs[5] = {0, 0, 0, 0, 0};
-        if (i < n - 1) addNeighbour(b, rhs, m + 1, a, L.face0[0] + std::size_t(i) + 1, 1.0);
+  forEachLine(
+      b,
+      [&](const std::array<long, 3>& ijk) {
+        const Line L = line(ijk);
         for (int k = 1; k < n_dirs; ++k)
           if (L.upper[k])
-            for (int v = 0; v < 5; ++v) rhs[v] += across_[std::size_t(k - 1)][v][std::size_t(i)];
-        const double inv = 1.0 / b.diagonal[std::size_t(m)];
-        for (int v = 0; v < 5; ++v) b.dQ.v[v][m] += rhs[v] * inv;
-      }
-    }
+            neighbourTerms(b, L.m0 + b.stride[dirs[k]], dirs[k],
+                           L.face0[k] + face_step[std::size_t(dirs[k])], 1.0, n, across(k).data());
+        for (long i = n - 1; i >= 0; --i) {
+          const long m = L.m0 + i;
+          double rhs[5] = {0, 0, 0, 0, 0};
+          if (i < n - 1) addNeighbour(b, rhs, m + 1, a, L.face0[0] + std::size_t(i) + 1, 1.0);
+          for (int k = 1; k < n_dirs; ++k)
+            if (L.upper[k])
+              for (int v = 0; v < 5; ++v) rhs[v] += across_[std::size_t(k - 1)][v][std::size_t(i)];
+          const double inv = 1.0 / b.diagonal[std::size_t(m)];
+          for (int v = 0; v < 5; ++v) b.dQ.v[v][m] += rhs[v] * inv;
+        }
+      },
+      true);
 }
 
 }  // namespace gustwb::flow

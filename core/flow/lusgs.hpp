@@ -29,7 +29,6 @@
 #pragma once
 
 #include <array>
-#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -50,8 +49,6 @@ class LuSgs {
  private:
   using Block = Eigen::Matrix<double, 5, 5>;
   void spectralRadiiAndDiagonal(FlowBlock& b, double cfl, double omega);
-  // |S| of every face of b per direction, computed once a metrics (as InviscidResidual's).
-  const std::array<std::vector<double>, 3>& faceAreas(const FlowBlock& b);
   void sweepPoints(FlowBlock& b);
   void sweepLines(FlowBlock& b, int line);
   // Adds neighbour j's lagged term -K_ij dQ_j = 1/2 ((lambda + G) dQ_j - A_j dQ_j . S_ij) to rhs,
@@ -68,12 +65,6 @@ class LuSgs {
   double gamma_;
   std::array<std::vector<double>, 3> lambda_;  // spectral radius of every face, per direction
   std::vector<double> sound_;                  // speed of sound of every cell
-  struct FaceAreas {
-    const FlowBlock* block = nullptr;
-    std::uint64_t metrics_id = 0;
-    std::array<std::vector<double>, 3> area;
-  };
-  std::vector<FaceAreas> areas_;
   // The point sweeps' terms of the neighbours across the line being swept, per direction
   // after the contiguous one, per variable, per cell of the line.
   std::array<std::array<std::vector<double>, 5>, 2> across_;

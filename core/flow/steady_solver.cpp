@@ -150,14 +150,20 @@ void FlowSolver::evaluateResidual() {
 double FlowSolver::residualNorm() const {
   double sum = 0.0;
   std::size_t n = 0;
-  for (const FlowBlock& b : blocks_)
-    for (long k = 0; k < b.cells[2]; ++k)
-      for (long j = 0; j < b.cells[1]; ++j)
-        for (long i = 0; i < b.cells[0]; ++i) {
-          const double r = b.R.v[0][std::size_t(b.index(i, j, k))] / b.volume(i, j, k);
-          sum += r * r;
-          ++n;
-        }
+  for (const FlowBlock& b : blocks_) {
+    const long cells = b.cells[std::size_t(b.contiguous())];
+    forEachLine(b, [&](const std::array<long, 3>& ijk) {
+      const double* R = b.R.v[0].data() + b.index(ijk[0], ijk[1], ijk[2]);
+      const double* V =
+          b.metrics.volume.data() +
+          b.metrics.cell(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
+      for (long i = 0; i < cells; ++i) {
+        const double r = R[i] / V[i];
+        sum += r * r;
+      }
+      n += std::size_t(cells);
+    });
+  }
   return std::sqrt(sum / double(n));
 }
 

@@ -1,6 +1,7 @@
 #include "mesh/metrics.hpp"
 
 #include <atomic>
+#include <cmath>
 
 #include <fmt/format.h>
 #include <Eigen/Geometry>
@@ -62,6 +63,12 @@ BlockMetrics computeMetrics(const StructuredBlock& b) {
       for (std::size_t i = 0; i < ni - 1; ++i)
         store(m.faces[2], m.faces[2].index(i, j, k),
               quadArea(p(i, j, k), p(i + 1, j, k), p(i + 1, j + 1, k), p(i, j + 1, k)));
+
+  for (FaceVectors& f : m.faces) {
+    f.area.resize(f.x.size());
+    for (std::size_t n = 0; n < f.x.size(); ++n)
+      f.area[n] = std::sqrt(f.x[n] * f.x[n] + f.y[n] * f.y[n] + f.z[n] * f.z[n]);
+  }
 
   m.volume.resize(m.cells[0] * m.cells[1] * m.cells[2]);
   for (std::size_t k = 0; k < nk - 1; ++k)

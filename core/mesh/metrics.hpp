@@ -21,6 +21,7 @@ namespace gustwb::mesh {
 struct FaceVectors {
   std::array<std::size_t, 3> count{0, 0, 0};  // faces along i, j, k
   std::vector<double> x, y, z;                // area vector components [c^2]
+  std::vector<double> area;                   // |S| [c^2]
 
   std::size_t index(std::size_t i, std::size_t j, std::size_t k) const {
     return i + count[0] * (j + count[1] * k);

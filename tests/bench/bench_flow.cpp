@@ -3,6 +3,8 @@
 // iteration. Items are cells, so items_per_second inverts to seconds per cell per iteration.
 #include <benchmark/benchmark.h>
 
+#include <ctime>
+
 #include "flow/multigrid.hpp"
 #include "flow/steady_solver.hpp"
 #include "io/plot3d.hpp"
@@ -128,6 +130,52 @@ void BM_MultigridCycle(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(solver->cells()));
 }
 BENCHMARK(BM_MultigridCycle)->Unit(benchmark::kMillisecond);
+
+// The ratios issue 22 sets its goals in, measured in one process, the two pieces of work
+// interleaved (one of each per benchmark iteration) and timed by the process's CPU clock, so that
+// the machine's drift of 1.5-2x within a day falls out of them.
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
+
+// A 4-level multigrid V-cycle in single-grid iterations (counter cycle_in_iterations; goal 2.6).
+void BM_MultigridCycleInIterations(benchmark::State& state) {
+  auto mg_solver = naca0012();
+  auto sg_solver = naca0012();
+  Multigrid mg(*mg_solver, 4, 0.7);
+  double cycle = 0.0, iteration = 0.0;
+  for (auto _ : state) {
+    const double t0 = cpuSeconds();
+    benchmark::DoNotOptimize(mg.cycle(100.0, 1.0));
+    const double t1 = cpuSeconds();
+    benchmark::DoNotOptimize(sg_solver->iterate(100.0, 1.0));
+    iteration += cpuSeconds() - t1;
+    cycle += t1 - t0;
+  }
+  state.counters["cycle_in_iterations"] = cycle / iteration;
+}
+BENCHMARK(BM_MultigridCycleInIterations)->Unit(benchmark::kMillisecond);
+
+// A cell of the 3D ONERA M6 wing (coarse, 30720 cells) per iteration over a cell of the 2D NACA
+// 0012 (16384 cells): counter cell_3d_over_2d, goal 1.4.
+void BM_Cell3DOver2D(benchmark::State& state) {
+  auto wing = onerM6(0);
+  auto section = naca0012();
+  double t3 = 0.0, t2 = 0.0;
+  for (auto _ : state) {
+    const double t0 = cpuSeconds();
+    benchmark::DoNotOptimize(wing->iterate(50.0, 1.0));
+    const double t1 = cpuSeconds();
+    benchmark::DoNotOptimize(section->iterate(100.0, 1.0));
+    t2 += cpuSeconds() - t1;
+    t3 += t1 - t0;
+  }
+  state.counters["cell_3d_over_2d"] =
+      (t3 / double(wing->cells())) / (t2 / double(section->cells()));
+}
+BENCHMARK(BM_Cell3DOver2D)->Unit(benchmark::kMillisecond);
 
 // The wall time to a 10-order fall of the density residual from the free stream (M 0.8,
 // alpha 1.25 deg, the workflow's defaults: 4 levels, CFL 100 after a ramp from 5), V-cycles

@@ -61,6 +61,26 @@ TEST(Metrics, UnitCellsOfABox) {
   EXPECT_EQ(m.faces[2].at(1, 2, 1), Eigen::Vector3d(0, 0, 0.25));
 }
 
+// The face areas the flux and LU-SGS kernels read instead of a square root a face an iteration:
+// |S| of every face, on cells warped so that no component is zero.
+TEST(Metrics, FaceAreasAreTheLengthsOfTheAreaVectors) {
+  StructuredBlock b = box(4, 3, 5, 1.0);
+  std::mt19937 g(5);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+  for (std::size_t n = 0; n < b.pointCount(); ++n) {
+    b.x[n] += jitter(g);
+    b.y[n] += jitter(g);
+    b.z[n] += jitter(g);
+  }
+  const BlockMetrics m = computeMetrics(b);
+  for (const FaceVectors& S : m.faces) {
+    ASSERT_EQ(S.area.size(), S.x.size());
+    for (std::size_t f = 0; f < S.x.size(); ++f)
+      EXPECT_NEAR(S.area[f], Eigen::Vector3d(S.x[f], S.y[f], S.z[f]).norm(), 1e-15);
+  }
+  EXPECT_DOUBLE_EQ(computeMetrics(box(3, 4, 2, 0.5)).faces[1].area[0], 0.25);
+}
+
 TEST(Metrics, WarpedCellsCloseAndTheirVolumesAreExact) {
   StructuredBlock b = box(4, 4, 4, 1.0);
   std::mt19937 g(11);

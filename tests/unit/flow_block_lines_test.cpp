@@ -1,0 +1,80 @@
+// The lines the flow kernels run along (flow/flow_block.hpp): the contiguous direction is i, or
+// j where i is thin (the 2D blocks gustwb reads and generates are thin in i), its stride 1;
+// forEachLine visits every interior cell once, in memory order (reversed: backwards), so that a
+// kernel written line by line along it sees the cells in the order of a loop over k, j, i.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "flow/flow_block.hpp"
+
+namespace gustwb::flow {
+namespace {
+
+// A box of ni x nj x nk cells, unit cells.
+FlowBlock box(std::size_t ni, std::size_t nj, std::size_t nk) {
+  mesh::StructuredBlock g;
+  g.name = "box";
+  g.resize(ni + 1, nj + 1, nk + 1);
+  for (std::size_t k = 0; k <= nk; ++k)
+    for (std::size_t j = 0; j <= nj; ++j)
+      for (std::size_t i = 0; i <= ni; ++i) {
+        const std::size_t n = g.index(i, j, k);
+        g.x[n] = double(i);
+        g.y[n] = double(j);
+        g.z[n] = double(k);
+      }
+  return makeFlowBlock(g);
+}
+
+// The interior cells in the order of for k, for j, for i.
+std::vector<long> loopOrder(const FlowBlock& b) {
+  std::vector<long> m;
+  for (long k = 0; k < b.cells[2]; ++k)
+    for (long j = 0; j < b.cells[1]; ++j)
+      for (long i = 0; i < b.cells[0]; ++i) m.push_back(b.index(i, j, k));
+  return m;
+}
+
+std::vector<long> lineOrder(const FlowBlock& b, bool reversed) {
+  const int a = b.contiguous();
+  std::vector<long> m;
+  forEachLine(
+      b,
+      [&](const std::array<long, 3>& ijk) {
+        EXPECT_EQ(ijk[std::size_t(a)], 0);
+        const long m0 = b.index(ijk[0], ijk[1], ijk[2]);
+        std::vector<long> line;
+        for (long i = 0; i < b.cells[std::size_t(a)]; ++i) line.push_back(m0 + i);
+        if (reversed) std::reverse(line.begin(), line.end());
+        m.insert(m.end(), line.begin(), line.end());
+      },
+      reversed);
+  return m;
+}
+
+TEST(FlowBlockLines, TheContiguousDirectionHasUnitStride) {
+  const FlowBlock cube = box(4, 3, 5), section = box(1, 6, 4), column = box(1, 1, 7);
+  EXPECT_EQ(cube.contiguous(), 0);
+  EXPECT_EQ(section.contiguous(), 1);
+  EXPECT_EQ(column.contiguous(), 2);
+  for (const FlowBlock* b : {&cube, &section, &column}) {
+    const int a = b->contiguous();
+    EXPECT_EQ(b->stride[std::size_t(a)], 1) << "direction " << a;
+    std::array<long, 3> next{0, 0, 0};
+    next[std::size_t(a)] = 1;
+    EXPECT_EQ(b->index(next[0], next[1], next[2]) - b->index(0, 0, 0), 1);
+  }
+}
+
+TEST(FlowBlockLines, EveryInteriorCellOnceInMemoryOrder) {
+  for (const FlowBlock& b : {box(4, 3, 5), box(1, 6, 4), box(5, 1, 3), box(1, 1, 7)}) {
+    const std::vector<long> loop = loopOrder(b);
+    EXPECT_EQ(lineOrder(b, false), loop);
+    EXPECT_EQ(lineOrder(b, true), std::vector<long>(loop.rbegin(), loop.rend()));
+  }
+}
+
+}  // namespace
+}  // namespace gustwb::flow
