@@ -102,44 +102,51 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAlongLines(
   const mesh::FaceVectors& S = b.metrics.faces[a];
   const bool moving = !b.grid_flux[a].empty();
   if (!moving) std::fill_n(vn_grid_.begin(), faces, 0.0);
-  forEachLine(b, [&](const std::array<long, 3>& ijk) {
-    const long base = b.index(ijk[0], ijk[1], ijk[2]);  // cell 0 of the line
-    const std::size_t face0 =
-        S.index(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
-    // Face states: face f lies between cells f - 1 and f. Cell m gives the left state of
-    // face m + 1 and the right state of face m; the halo cells -1 and n give one each.
-    for (int v = 0; v < kVars; ++v) {
-      const double* q = b.W.v[v].data() + base;
-      double* left = states_[v].data();
-      double* right = states_[5 + v].data();
-      const Reconstruction& r = reconstruction_;
-      left[0] = faceValues(q[-2], q[-1], q[0], r).upper;
+  // The lines by hand, not by forEachLine: a lambda called from this AVX2 clone would be
+  // compiled for the baseline (GCC's target_clones clone the function, not what it calls).
+  const std::size_t t0 = std::size_t(a + 1) % 3, t1 = std::size_t(a + 2) % 3;
+  for (long c = 0; c < b.cells[t1]; ++c)
+    for (long l = 0; l < b.cells[t0]; ++l) {
+      std::array<long, 3> ijk{0, 0, 0};
+      ijk[t0] = l;
+      ijk[t1] = c;
+      const long base = b.index(ijk[0], ijk[1], ijk[2]);  // cell 0 of the line
+      const std::size_t face0 =
+          S.index(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
+      // Face states: face f lies between cells f - 1 and f. Cell m gives the left state of
+      // face m + 1 and the right state of face m; the halo cells -1 and n give one each.
+      for (int v = 0; v < kVars; ++v) {
+        const double* q = b.W.v[v].data() + base;
+        double* left = states_[v].data();
+        double* right = states_[5 + v].data();
+        const Reconstruction& r = reconstruction_;
+        left[0] = faceValues(q[-2], q[-1], q[0], r).upper;
 #pragma GCC ivdep
-      for (long m = 0; m < n; ++m) {
-        const CellFaceValues c = faceValues(q[m - 1], q[m], q[m + 1], r);
-        left[m + 1] = c.upper;
-        right[m] = c.lower;
+        for (long m = 0; m < n; ++m) {
+          const CellFaceValues c = faceValues(q[m - 1], q[m], q[m + 1], r);
+          left[m + 1] = c.upper;
+          right[m] = c.lower;
+        }
+        right[n] = faceValues(q[n - 1], q[n], q[n + 1], r).lower;
       }
-      right[n] = faceValues(q[n - 1], q[n], q[n + 1], r).lower;
+      fallBackToFirstOrder(b, long(faces), base - 1, base);
+      // The face normal speed [V]: the grid flux over the area.
+      if (moving) {
+        const double* G = b.grid_flux[a].data() + face0;
+        const double* area = u[3].data() + face0;
+        double* vn = vn_grid_.data();
+        for (std::size_t f = 0; f < faces; ++f) vn[f] = G[f] / area[f];
+      }
+      const double* geometry[5] = {u[0].data() + face0, u[1].data() + face0, u[2].data() + face0,
+                                   u[3].data() + face0, vn_grid_.data()};
+      callFlux(faces, geometry);
+      for (int v = 0; v < kVars; ++v) {
+        double* r = b.R.v[v].data() + base;
+        const double* F = fluxes_[v].data();
+        // Out through the face above, in through the face below.
+        for (long f = 0; f < n; ++f) r[f] += F[f + 1] - F[f];
+      }
     }
-    fallBackToFirstOrder(b, long(faces), base - 1, base);
-    // The face normal speed [V]: the grid flux over the area.
-    if (moving) {
-      const double* G = b.grid_flux[a].data() + face0;
-      const double* area = u[3].data() + face0;
-      double* vn = vn_grid_.data();
-      for (std::size_t f = 0; f < faces; ++f) vn[f] = G[f] / area[f];
-    }
-    const double* geometry[5] = {u[0].data() + face0, u[1].data() + face0, u[2].data() + face0,
-                                 u[3].data() + face0, vn_grid_.data()};
-    callFlux(faces, geometry);
-    for (int v = 0; v < kVars; ++v) {
-      double* r = b.R.v[v].data() + base;
-      const double* F = fluxes_[v].data();
-      // Out through the face above, in through the face below.
-      for (long f = 0; f < n; ++f) r[f] += F[f + 1] - F[f];
-    }
-  });
 }
 
 // The other directions d: a batch is a stretch of a row of faces along a at one index along d,

@@ -237,31 +237,45 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
     const Field& iq = restricted_[level][bi];
     const std::array<long, 3> r = {f.cells[0] / c.cells[0], f.cells[1] / c.cells[1],
                                    f.cells[2] / c.cells[2]};
+    // Per direction and fine index: the offsets of the home coarse cell and of its neighbour
+    // towards the child in the coarse arrays; the corners are the combinations over the
+    // directions that are coarsened, in the order of their bits (i the lowest).
+    std::array<std::vector<long>, 3> home, toward;
+    int coarsened[3], n_coarsened = 0;
+    for (int d = 0; d < 3; ++d) {
+      if (r[d] != 1) coarsened[n_coarsened++] = d;
+      home[d].resize(std::size_t(f.cells[d]));
+      toward[d].resize(std::size_t(f.cells[d]));
+      for (long x = 0; x < f.cells[d]; ++x) {
+        const long h = x / r[d];
+        const long side = r[d] == 1 ? 0 : (x % 2 == 0 ? -1 : 1);
+        const long n = h + side;
+        home[d][std::size_t(x)] = h * c.stride[d];
+        toward[d][std::size_t(x)] = (n < 0 || n >= c.cells[d] ? h : n) * c.stride[d];
+      }
+    }
+    const long base = c.index(0, 0, 0);
+    const int corners = 1 << n_coarsened;
     for (long k = 0; k < f.cells[2]; ++k)
       for (long j = 0; j < f.cells[1]; ++j)
         for (long i = 0; i < f.cells[0]; ++i) {
-          const std::array<long, 3> fine_ijk{i, j, k};
-          std::array<long, 3> home{}, toward{};
-          for (int d = 0; d < 3; ++d) {
-            home[d] = fine_ijk[d] / r[d];
-            const long side = r[d] == 1 ? 0 : (fine_ijk[d] % 2 == 0 ? -1 : 1);
-            const long n = home[d] + side;
-            toward[d] = n < 0 || n >= c.cells[d] ? home[d] : n;
-          }
+          const std::array<long, 3> x{i, j, k};
           double dq[5] = {0, 0, 0, 0, 0};
-          for (int corner = 0; corner < 8; ++corner) {
-            std::array<long, 3> at{};
+          for (int corner = 0; corner < corners; ++corner) {
+            long mc = base;
             double w = 1.0;
-            bool used = true;
-            for (int d = 0; d < 3; ++d) {
-              const bool away = (corner >> d) & 1;
-              if (r[d] == 1 && away) used = false;
-              at[d] = away ? toward[d] : home[d];
-              w *= r[d] == 1 ? 1.0 : (away ? 0.25 : 0.75);
+            for (int d = 0; d < 3; ++d) mc += home[d][std::size_t(x[d])];
+            for (int e = 0; e < n_coarsened; ++e) {
+              const int d = coarsened[e];
+              if ((corner >> e) & 1) {
+                mc += toward[d][std::size_t(x[d])] - home[d][std::size_t(x[d])];
+                w *= 0.25;
+              } else {
+                w *= 0.75;
+              }
             }
-            if (!used) continue;
-            const std::size_t mc = std::size_t(c.index(at[0], at[1], at[2]));
-            for (int v = 0; v < kVars; ++v) dq[v] += w * (c.Q.v[v][mc] - iq.v[v][mc]);
+            for (int v = 0; v < kVars; ++v)
+              dq[v] += w * (c.Q.v[v][std::size_t(mc)] - iq.v[v][std::size_t(mc)]);
           }
           const std::size_t mf = std::size_t(f.index(i, j, k));
           double q[5];
