@@ -61,18 +61,22 @@ TEST(Metrics, UnitCellsOfABox) {
   EXPECT_EQ(m.faces[2].at(1, 2, 1), Eigen::Vector3d(0, 0, 0.25));
 }
 
-// The face areas the flux and LU-SGS kernels read instead of a square root a face an iteration:
-// |S| of every face, on cells warped so that no component is zero.
-TEST(Metrics, FaceAreasAreTheLengthsOfTheAreaVectors) {
-  StructuredBlock b = box(4, 3, 5, 1.0);
-  std::mt19937 g(5);
-  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+// The block with every point moved by up to +-amplitude in each coordinate (seeded).
+StructuredBlock jittered(StructuredBlock b, unsigned seed, double amplitude) {
+  std::mt19937 g(seed);
+  std::uniform_real_distribution<double> jitter(-amplitude, amplitude);
   for (std::size_t n = 0; n < b.pointCount(); ++n) {
     b.x[n] += jitter(g);
     b.y[n] += jitter(g);
     b.z[n] += jitter(g);
   }
-  const BlockMetrics m = computeMetrics(b);
+  return b;
+}
+
+// The face areas the flux and LU-SGS kernels read instead of a square root a face an iteration:
+// |S| of every face, on cells warped so that no component is zero.
+TEST(Metrics, FaceAreasAreTheLengthsOfTheAreaVectors) {
+  const BlockMetrics m = computeMetrics(jittered(box(4, 3, 5, 1.0), 5, 0.2));
   for (const FaceVectors& S : m.faces) {
     ASSERT_EQ(S.area.size(), S.x.size());
     for (std::size_t f = 0; f < S.x.size(); ++f)
@@ -82,14 +86,7 @@ TEST(Metrics, FaceAreasAreTheLengthsOfTheAreaVectors) {
 }
 
 TEST(Metrics, WarpedCellsCloseAndTheirVolumesAreExact) {
-  StructuredBlock b = box(4, 4, 4, 1.0);
-  std::mt19937 g(11);
-  std::uniform_real_distribution<double> jitter(-0.25, 0.25);
-  for (std::size_t n = 0; n < b.pointCount(); ++n) {
-    b.x[n] += jitter(g);
-    b.y[n] += jitter(g);
-    b.z[n] += jitter(g);
-  }
+  const StructuredBlock b = jittered(box(4, 4, 4, 1.0), 11, 0.25);
   const BlockMetrics m = computeMetrics(b);
   EXPECT_LT(worstClosure(m), 1e-15);
   // The trilinear map of a cell has a Jacobian determinant of degree <= 2 in each variable:

@@ -229,8 +229,9 @@ inline void forEachFace(const FaceStates& in, const FaceFluxes& out, const char*
 // over the batch and checked once after it. The common path of the Roe and HLLEW plugins.
 // Always inlined, so that a plugin's GUSTWB_VECTOR_KERNEL clones (gustwb/vector_kernel.hpp)
 // compile it for their own instruction set: called, it is the baseline one's in every clone.
-[[gnu::always_inline]] inline void roeFluxes(const FaceStates& in, const FaceFluxes& out, double gamma,
-                      const EntropyFix& fix, const char* scheme) {
+[[gnu::always_inline]] inline void roeFluxes(const FaceStates& in, const FaceFluxes& out,
+                                             double gamma, const EntropyFix& fix,
+                                             const char* scheme) {
   const double *rho_l = in.rho_l, *u_l = in.u_l, *v_l = in.v_l, *w_l = in.w_l, *p_l = in.p_l;
   const double *rho_r = in.rho_r, *u_r = in.u_r, *v_r = in.v_r, *w_r = in.w_r, *p_r = in.p_r;
   const double *nx = in.nx, *ny = in.ny, *nz = in.nz, *area = in.area, *vn_grid = in.vn_grid;
