@@ -1,8 +1,12 @@
 // Plugin kind "flux": the numerical inviscid flux through cell faces.
 //
-// Batched: one call computes a whole grid line of faces, structure-of-arrays in and out, so the
-// virtual call costs nothing next to the arithmetic. Everything is nondimensional (rho_inf,
-// V_inf, c): states are primitive (rho, u, v, w, p), p by rho_inf V_inf^2.
+// Batched: one call computes a batch of faces, structure-of-arrays in and out, so the virtual
+// call costs nothing next to the arithmetic: a grid line of faces along the direction contiguous
+// in memory, or up to 64 faces of a row along it for the other directions (the residual's
+// choice, flow/inviscid_residual.hpp; a scheme sees only n faces). Mark the batch loop
+// GUSTWB_VECTOR_KERNEL (gustwb/vector_kernel.hpp) for its AVX2 clone. Everything is
+// nondimensional (rho_inf, V_inf, c): states are primitive (rho, u, v, w, p), p by
+// rho_inf V_inf^2.
 #pragma once
 
 #include <cstddef>
