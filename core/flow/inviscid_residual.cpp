@@ -20,7 +20,7 @@ void InviscidResidual::resize(std::size_t faces) {
   for (auto& v : next_left_) v.resize(faces);
 }
 
-const std::array<std::array<std::vector<double>, 4>, 3>& InviscidResidual::unitFaces(
+const std::array<std::array<std::vector<double>, 3>, 3>& InviscidResidual::unitFaces(
     const FlowBlock& b) {
   UnitFaces* cache = nullptr;
   for (UnitFaces& u : unit_faces_)
@@ -36,7 +36,6 @@ const std::array<std::array<std::vector<double>, 4>, 3>& InviscidResidual::unitF
       u[0][f] = S.x[f] / area;
       u[1][f] = S.y[f] / area;
       u[2][f] = S.z[f] / area;
-      u[3][f] = area;
     }
   }
   cache->metrics_id = b.metrics.id;
@@ -95,7 +94,7 @@ void InviscidResidual::callFlux(std::size_t faces, const double* const geometry[
 // Along the contiguous direction a: a batch is a grid line along a, its cells and faces
 // contiguous in memory.
 GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAlongLines(
-    FlowBlock& b, int a, const std::array<std::vector<double>, 4>& u) {
+    FlowBlock& b, int a, const std::array<std::vector<double>, 3>& u) {
   const long n = b.cells[a];
   const std::size_t faces = std::size_t(n + 1);
   resize(faces);
@@ -133,12 +132,12 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAlongLines(
       // The face normal speed [V]: the grid flux over the area.
       if (moving) {
         const double* G = b.grid_flux[a].data() + face0;
-        const double* area = u[3].data() + face0;
+        const double* area = S.area.data() + face0;
         double* vn = vn_grid_.data();
         for (std::size_t f = 0; f < faces; ++f) vn[f] = G[f] / area[f];
       }
       const double* geometry[5] = {u[0].data() + face0, u[1].data() + face0, u[2].data() + face0,
-                                   u[3].data() + face0, vn_grid_.data()};
+                                   S.area.data() + face0, vn_grid_.data()};
       callFlux(faces, geometry);
       for (int v = 0; v < kVars; ++v) {
         double* r = b.R.v[v].data() + base;
@@ -157,7 +156,7 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAlongLines(
 // face row below are kept to close cell row m - 1, so that every value is computed once and
 // the arithmetic is the line-wise one's, in the same order.
 GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAcrossRows(
-    FlowBlock& b, int d, int a, const std::array<std::vector<double>, 4>& u) {
+    FlowBlock& b, int d, int a, const std::array<std::vector<double>, 3>& u) {
   const int e = 3 - d - a;  // the third direction, across the rows
   const long ni = b.cells[a], n = b.cells[d];
   resize(std::size_t(kRowBatch));
@@ -205,12 +204,12 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAcrossRows(
             S.index(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
         if (moving) {
           const double* G = b.grid_flux[d].data() + face0;
-          const double* area = u[3].data() + face0;
+          const double* area = S.area.data() + face0;
           double* vn = vn_grid_.data();
           for (long i = 0; i < m; ++i) vn[i] = G[i] / area[i];
         }
         const double* geometry[5] = {u[0].data() + face0, u[1].data() + face0, u[2].data() + face0,
-                                     u[3].data() + face0, vn_grid_.data()};
+                                     S.area.data() + face0, vn_grid_.data()};
         std::swap(fluxes_, fluxes_below_);
         callFlux(std::size_t(m), geometry);
         if (f == 0) continue;

@@ -28,23 +28,23 @@ class InviscidResidual {
   void resize(std::size_t faces);
   // The faces normal to a, the contiguous direction, a grid line along a at a time; those normal
   // to d, a row along a at a time.
-  void computeAlongLines(FlowBlock& b, int a, const std::array<std::vector<double>, 4>& unit);
+  void computeAlongLines(FlowBlock& b, int a, const std::array<std::vector<double>, 3>& unit);
   void computeAcrossRows(FlowBlock& b, int d, int a,
-                         const std::array<std::vector<double>, 4>& unit);
+                         const std::array<std::vector<double>, 3>& unit);
   // The reconstructed states of a batch of faces, first order where they are not admissible;
   // face f lies between cells left_of_face0 + f and right_of_face0 + f.
   void fallBackToFirstOrder(const FlowBlock& b, long faces, long left_of_face0,
                             long right_of_face0);
   // The flux plugin over the first `faces` states, geometry = nx, ny, nz, area, vn_grid.
   void callFlux(std::size_t faces, const double* const geometry[5]);
-  // The unit normals and areas of b's faces, per direction (nx, ny, nz, area), computed once a
-  // metrics (a moving grid makes new metrics, and with them new unit faces).
-  const std::array<std::array<std::vector<double>, 4>, 3>& unitFaces(const FlowBlock& b);
+  // The unit normals of b's faces, per direction (nx, ny, nz; the areas are the metrics'),
+  // computed once a metrics (a moving grid makes new metrics, and with them new unit faces).
+  const std::array<std::array<std::vector<double>, 3>, 3>& unitFaces(const FlowBlock& b);
 
   struct UnitFaces {
     const FlowBlock* block = nullptr;
     std::uint64_t metrics_id = 0;
-    std::array<std::array<std::vector<double>, 4>, 3> faces;
+    std::array<std::array<std::vector<double>, 3>, 3> faces;
   };
   std::vector<UnitFaces> unit_faces_;
 

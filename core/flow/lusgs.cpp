@@ -78,8 +78,11 @@ void LuSgs::spectralRadiiAndDiagonal(FlowBlock& b, double cfl, double omega) {
   // Spectral radii of every face from the mean of its two cells.
   for (int d = 0; d < 3; ++d) {
     const mesh::FaceVectors& S = b.metrics.faces[d];
-    lambda_[d].assign(S.x.size(), 0.0);
-    if (b.thin[d]) continue;
+    if (b.thin[d]) {
+      lambda_[d].assign(S.x.size(), 0.0);
+      continue;
+    }
+    lambda_[d].resize(S.x.size());  // every face is written below
     const long s = b.stride[d];
     const double* G = b.grid_flux[d].empty() ? nullptr : b.grid_flux[d].data();
     const double* viscous = b.viscous_lambda[d].empty() ? nullptr : b.viscous_lambda[d].data();

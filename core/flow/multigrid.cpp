@@ -261,10 +261,11 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
         for (long i = 0; i < f.cells[0]; ++i) {
           const std::array<long, 3> x{i, j, k};
           double dq[5] = {0, 0, 0, 0, 0};
+          long home_cell = base;
+          for (int d = 0; d < 3; ++d) home_cell += home[d][std::size_t(x[d])];
           for (int corner = 0; corner < corners; ++corner) {
-            long mc = base;
+            long mc = home_cell;
             double w = 1.0;
-            for (int d = 0; d < 3; ++d) mc += home[d][std::size_t(x[d])];
             for (int e = 0; e < n_coarsened; ++e) {
               const int d = coarsened[e];
               if ((corner >> e) & 1) {

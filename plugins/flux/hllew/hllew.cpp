@@ -61,8 +61,7 @@ class Hllew final : public gustwb::FluxScheme {
  private:
   // The batch: Roe's flux and the HLLEW blend of the faces with an entropy jump above j0.
   GUSTWB_VECTOR_KERNEL static void hllewFluxes(double gamma, const gustwb::euler::EntropyFix& fix,
-                                               double switch_, double j0_,
-                                               const gustwb::FaceStates& in,
+                                               double j1, double j0, const gustwb::FaceStates& in,
                                                const gustwb::FaceFluxes& out) {
     using namespace gustwb::euler;
     // Roe's flux on every face first (one vectorised loop), then the faces whose entropy jump
@@ -74,10 +73,10 @@ class Hllew final : public gustwb::FluxScheme {
       const Primitive r{in.rho_r[k], in.u_r[k], in.v_r[k], in.w_r[k], in.p_r[k]};
       const double p_min = std::min(l.p, r.p), rho_min = std::min(l.rho, r.rho);
       if (std::abs(r.p - l.p) * rho_min + gamma * std::abs(r.rho - l.rho) * p_min <=
-          j0_ * p_min * rho_min)
+          j0 * p_min * rho_min)
         continue;
       const double jump = std::abs(std::log(r.p / l.p) - gamma * std::log(r.rho / l.rho));
-      const double theta = std::clamp((jump - j0_) / (switch_ - j0_), 0.0, 1.0);
+      const double theta = std::clamp((jump - j0) / (j1 - j0), 0.0, 1.0);
       if (theta == 0.0) continue;
       const Face f{in.nx[k], in.ny[k], in.nz[k], in.vn_grid[k]};
       const Conserved fl = exactFlux(l, f, gamma), fr = exactFlux(r, f, gamma);
