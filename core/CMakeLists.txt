@@ -2,23 +2,13 @@
 # parameter system, the plugin registry, the atmosphere, the structural integrator, the
 # aerodynamic models and the coupled time loop. And the gustwb executable.
 
-# The build tag every plugin must carry: toolchain + a hash of the public headers, so that a
-# plugin built against other headers or by another compiler is refused at load time.
-set(GUSTWB_PUBLIC_HEADERS
-  include/gustwb/aerodynamic_model.hpp
-  include/gustwb/error.hpp
-  include/gustwb/euler_flux.hpp
-  include/gustwb/export.hpp
-  include/gustwb/flux_scheme.hpp
-  include/gustwb/geometry.hpp
-  include/gustwb/gust_profile.hpp
-  include/gustwb/modal_projection.hpp
-  include/gustwb/params.hpp
-  include/gustwb/plugin.hpp
-  include/gustwb/plugin_abi.hpp
-  include/gustwb/reference.hpp
-  include/gustwb/structural_model.hpp
-  include/gustwb/turbulence_model.hpp)
+# The build tag every plugin must carry: a hash of the public headers (configured here) and the
+# compiler, library ABI and standard (from the macros of whatever compiles plugin_abi.hpp), so
+# that a plugin built against other headers or by another compiler is refused at load time.
+# Every header of include/gustwb/ is public and hashed (a list by hand once missed one).
+file(GLOB GUSTWB_PUBLIC_HEADERS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS
+     include/gustwb/*.hpp)
+list(SORT GUSTWB_PUBLIC_HEADERS)
 set(api_text "")
 foreach(header IN LISTS GUSTWB_PUBLIC_HEADERS)
   file(READ ${CMAKE_CURRENT_SOURCE_DIR}/${header} content)
@@ -26,8 +16,6 @@ foreach(header IN LISTS GUSTWB_PUBLIC_HEADERS)
 endforeach()
 string(SHA256 api_hash "${api_text}")
 string(SUBSTRING ${api_hash} 0 16 GUSTWB_API_HASH)
-string(REGEX MATCH "^[0-9]+" compiler_major ${CMAKE_CXX_COMPILER_VERSION})
-set(GUSTWB_TOOLCHAIN_TAG "${CMAKE_CXX_COMPILER_ID}-${compiler_major}")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${GUSTWB_PUBLIC_HEADERS})
 configure_file(build_tag.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/gustwb/build_tag.hpp @ONLY)
 
@@ -102,6 +90,8 @@ add_library(gustwb_core SHARED
   coupling/turbulence_response.cpp
   coupling/coupled_run.cpp)
 add_library(gustwb::core ALIAS gustwb_core)
+# C++20 is part of the interface: the build tag holds __cplusplus, so a plugin must use it too.
+target_compile_features(gustwb_core PUBLIC cxx_std_20)
 target_include_directories(gustwb_core
   PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -136,9 +126,23 @@ add_executable(gustwb app/main.cpp app/commands.cpp app/damping_command.cpp
 target_link_libraries(gustwb PRIVATE gustwb::core_internal gustwb_render CLI11::CLI11)
 set_target_properties(gustwb PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
-install(TARGETS gustwb_core LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS gustwb_core EXPORT gustwbTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS gustwb RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/gustwb DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/gustwb/build_tag.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/gustwb)
-install(FILES cmake/gustwb_add_plugin.cmake DESTINATION ${CMAKE_INSTALL_DATADIR}/gustwb/cmake)
+
+# The CMake package (find_package(gustwb) for plugins built elsewhere): gustwb::core exported,
+# gustwb_add_plugin(), and a version file that accepts a request of the same major.minor
+# (0.1 or 0.1.0; the loader's build tag then demands the very same headers).
+set_target_properties(gustwb_core PROPERTIES EXPORT_NAME core)
+include(CMakePackageConfigHelpers)
+set(GUSTWB_PACKAGE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/gustwb)
+install(EXPORT gustwbTargets NAMESPACE gustwb:: DESTINATION ${GUSTWB_PACKAGE_DIR})
+configure_package_config_file(cmake/gustwbConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/gustwbConfig.cmake INSTALL_DESTINATION ${GUSTWB_PACKAGE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/gustwbConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/gustwbConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/gustwbConfigVersion.cmake cmake/gustwb_add_plugin.cmake
+        DESTINATION ${GUSTWB_PACKAGE_DIR})

@@ -7,14 +7,10 @@ find_package(benchmark REQUIRED)
 include(GoogleTest)
 
 get_property(expected_plugins GLOBAL PROPERTY GUSTWB_PLUGINS)
-get_property(plugin_examples GLOBAL PROPERTY GUSTWB_PLUGIN_EXAMPLES)
 get_property(plugin_targets GLOBAL PROPERTY GUSTWB_PLUGIN_TARGETS)
 set(GUSTWB_EXPECTED_PLUGIN_ROWS "")
-foreach(row IN LISTS plugin_examples)
-  string(REPLACE "=" ";" parts "${row}")
-  list(GET parts 0 id)
-  list(GET parts 1 example)
-  string(APPEND GUSTWB_EXPECTED_PLUGIN_ROWS "    {\"${id}\", \"${example}\"},\n")
+foreach(id IN LISTS expected_plugins)
+  string(APPEND GUSTWB_EXPECTED_PLUGIN_ROWS "    {\"${id}\"},\n")
 endforeach()
 set(GUSTWB_FIXTURE_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
 configure_file(support/expected_plugins.hpp.in
@@ -80,6 +76,13 @@ add_executable(contract_tests
 target_link_libraries(contract_tests PRIVATE gustwb_test_support)
 add_dependencies(contract_tests ${plugin_targets} gustwb_contract_fixtures)
 gtest_discover_tests(contract_tests DISCOVERY_MODE PRE_TEST)
+
+# A plugin built outside the tree against the installed package (cmake --install into a
+# temporary prefix), loaded by the installed gustwb, held to its contract suite; the same
+# plugin built by clang++ must be refused by its build tag.
+add_test(NAME out_of_tree.plugin_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/out_of_tree/plugin_package.sh
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:contract_tests>)
 
 add_executable(verification_tests
   verification/eq6_order_test.cpp

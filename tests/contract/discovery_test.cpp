@@ -36,10 +36,22 @@ TEST(PluginDiscovery, BuiltPluginsComeFromTheFolderBesideTheCore) {
   }
 }
 
-TEST(PluginDiscovery, EveryBuiltPluginShipsAnExample) {
-  for (const auto& expected : test::kExpectedPlugins)
-    EXPECT_TRUE(std::filesystem::exists(expected.example))
-        << expected.id << " has no " << expected.example;
+// Every plugin the registry found (this build's and any on GUSTWB_PLUGIN_PATH) names, beside its
+// library, an example.yaml that exists.
+TEST(PluginDiscovery, EveryPluginFoundShipsAnExample) {
+  std::size_t plugins = 0;
+  for (PluginKind kind :
+       {PluginKind::Flux, PluginKind::Turbulence, PluginKind::Structure, PluginKind::Gust})
+    for (const auto& name : test::registry().names(kind)) {
+      const PluginEntry& e = test::registry().find(kind, name);
+      const std::string example = test::exampleFileOf(e);
+      ++plugins;
+      EXPECT_FALSE(example.empty()) << e.file << " has no .example file beside it";
+      if (!example.empty()) {
+        EXPECT_TRUE(std::filesystem::exists(example)) << e.file << " names " << example;
+      }
+    }
+  EXPECT_GE(plugins, std::size(test::kExpectedPlugins));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "support/test_support.hpp"
 
+#include <fstream>
 #include <map>
 #include <random>
 
@@ -57,11 +58,17 @@ std::string gtestName(const std::string& name) {
   return out;
 }
 
+std::string exampleFileOf(const PluginEntry& entry) {
+  if (entry.file.empty() || entry.file.front() == '<') return {};  // "<built-in>"
+  std::ifstream in(std::filesystem::path(entry.file).replace_extension(".example"));
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
 Example example(PluginKind kind, const std::string& name) {
   Example ex;
-  const std::string id = std::string(toString(kind)) + "/" + name;
-  for (const auto& p : kExpectedPlugins)
-    if (id == p.id) ex.file = p.example;
+  ex.file = exampleFileOf(registry().find(kind, name));
   if (ex.file.empty() || !std::filesystem::exists(ex.file)) {
     ex.file.clear();
     return ex;

@@ -33,6 +33,9 @@ struct Example {
   io::YamlNode section;       // the kind's section
   std::filesystem::path dir;  // resolves relative paths
 };
+// gustwb_add_plugin writes lib<target>.example beside each library it builds (in gustwb's tree or
+// outside it): the path of the example.yaml next to the plugin's sources, "" if none.
+std::string exampleFileOf(const PluginEntry& entry);
 Example example(PluginKind kind, const std::string& name);
 
 // Validates a section for a plugin; diagnostics collects what is wrong.

@@ -24,8 +24,18 @@
 #define GUSTWB_STRINGIFY_(x) #x
 #define GUSTWB_STRINGIFY(x) GUSTWB_STRINGIFY_(x)
 
+// The compiler that compiles this header, from its own macros (not from the core's build
+// configuration): a plugin built by clang against a GCC-built core says "Clang-14" and is refused.
+#if defined(__clang__)
+#define GUSTWB_BUILD_TAG_TOOLCHAIN "Clang-" GUSTWB_STRINGIFY(__clang_major__)
+#elif defined(__GNUC__)
+#define GUSTWB_BUILD_TAG_TOOLCHAIN "GNU-" GUSTWB_STRINGIFY(__GNUC__)
+#else
+#define GUSTWB_BUILD_TAG_TOOLCHAIN "unknown-compiler"
+#endif
+
 // Evaluated in the translation unit that builds the descriptor, so a plugin compiled with
-// another standard library ABI or language standard carries a different tag.
+// another compiler, standard library ABI or language standard carries a different tag.
 #define GUSTWB_BUILD_TAG                                                          \
   GUSTWB_BUILD_TAG_TOOLCHAIN                                                      \
   "|cxx11abi=" GUSTWB_STRINGIFY(_GLIBCXX_USE_CXX11_ABI) "|std=" GUSTWB_STRINGIFY( \
