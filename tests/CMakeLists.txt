@@ -541,6 +541,13 @@ add_test(NAME cli.write_failure_exits_4
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_expect_status.cmake)
 set_tests_properties(cli.write_failure_exits_4 PROPERTIES
   PASS_REGULAR_EXPRESSION "cannot create run directory /dev/full/run")
+# The resolved workflow shows the chosen generator's keys only (issue 21: a NACA C-grid listed the
+# flat plate's and the wing's).
+add_test(NAME cli.check_prints_the_chosen_generators_keys
+         COMMAND gustwb check ${PROJECT_SOURCE_DIR}/workflows/naca0012_euler_m08.yaml)
+set_tests_properties(cli.check_prints_the_chosen_generators_keys PROPERTIES
+  PASS_REGULAR_EXPRESSION "grid: {generator: \"naca_c_grid\", [^\n]*points_around: 257"
+  FAIL_REGULAR_EXPRESSION "points_plate|height_chords|cells_span|level:|length_unit")
 add_test(NAME cli.bad_input_exits_1 COMMAND gustwb check ${CMAKE_CURRENT_SOURCE_DIR}/errors/unknown_key.yaml)
 set_tests_properties(cli.bad_input_exits_1 PROPERTIES WILL_FAIL TRUE)
 

@@ -63,6 +63,8 @@ void printSchema(const ParamSchema& schema, int indent) {
     // expected() carries the unit: "a real number > 0 [kg]".
     std::cout << fmt::format("{}{:<22} {}; {}\n{}  {}\n", pad, spec.name(), spec.expected(),
                              describeDefault(spec), pad, spec.doc());
+    if (!spec.conditions().empty())
+      std::cout << fmt::format("{}  (only with {})\n", pad, spec.conditionText());
     if (spec.type() == ParamType::Section && spec.nestedSchema())
       printSchema(*spec.nestedSchema(), indent + 4);
   }

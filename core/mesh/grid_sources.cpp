@@ -34,6 +34,7 @@ ParamSchema gridSchema() {
           "grid round the geometry section's wing from its symmetry plane, wrapped onto its "
           "body when it has one (mesh/wing_c_h_grid.hpp)");
   s.path("section_file")
+      .appliesWith("generator", {"airfoil_c_grid"})
       .optional()
       .doc(
           "airfoil_c_grid: the section's coordinates in chords, Selig's format (x z a line from "
@@ -41,6 +42,7 @@ ParamSchema gridSchema() {
           "share/airfoils/rae2822.dat");
   s.path("plot3d").optional().doc("Or read it: a Plot3D multiblock grid file (whole 3D form)");
   s.path("boundary_file")
+      .appliesWith("plot3d")
       .optional()
       .doc(
           "plot3d: the kinds of sub-face ranges, a line each: block kind i0 i1 j0 j1 k0 k1 "
@@ -49,12 +51,18 @@ ParamSchema gridSchema() {
       "Or read it: a structured CGNS file, its zones as blocks and their boundary conditions' "
       "point ranges as patches (io/cgns_grid.hpp); `boundaries` then gives faces it leaves out");
   s.real("length_unit")
+      .appliesWith("plot3d")
+      .appliesWith("cgns")
       .unit("c")
       .byDefault(1.0)
       .above(0.0)
       .doc("The grid file's length unit in chords (1: the file is in chords)");
-  s.string("naca").byDefault("0012").doc("naca_c_grid: the 4-digit designation, as \"0012\"");
+  s.string("naca")
+      .appliesWith("generator", {"naca_c_grid"})
+      .byDefault("0012")
+      .doc("naca_c_grid: the 4-digit designation, as \"0012\"");
   s.choice("trailing_edge")
+      .appliesWith("generator", {"naca_c_grid"})
       .oneOf({"closed", "sharp"})
       .byDefault("closed")
       .doc(
@@ -63,6 +71,7 @@ ParamSchema gridSchema() {
           "vanishes, x = 1.0089304 c, the reference chord staying 1: Vassberg and Jameson's "
           "grid-convergence section, J. Aircraft 47(4), 2010)");
   s.integer("refinement")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid"})
       .unit("-")
       .byDefault(0)
       .atLeast(-4)
@@ -72,28 +81,33 @@ ParamSchema gridSchema() {
           "and points_wake, and the wall spacing over 2^r (0: as given): a grid family a factor "
           "2 apart from one key, for a Richardson study");
   s.integer("points_around")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid"})
       .unit("-")
       .byDefault(257)
       .atLeast(33)
       .atMost(4097)
       .doc("naca_c_grid: points along the C, wake cuts included (odd)");
   s.integer("points_normal")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid", "flat_plate"})
       .unit("-")
       .byDefault(65)
       .atLeast(9)
       .atMost(2049)
       .doc("naca_c_grid: points from the wall to the far field");
   s.integer("points_wake")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid"})
       .unit("-")
       .byDefault(25)
       .atLeast(3)
       .doc("naca_c_grid: points on each wake cut, the trailing edge included");
   s.real("far_field_chords")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid"})
       .unit("c")
       .byDefault(50.0)
       .atLeast(5.0)
       .doc("naca_c_grid: distance of the far field from the section");
   s.real("wall_spacing_chords")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid", "flat_plate", "wing_c_h"})
       .unit("c")
       .byDefault(2e-3)
       .above(0.0)
@@ -101,6 +115,7 @@ ParamSchema gridSchema() {
           "Height of the first cell at the wall (wing_c_h: at the fine level; medium doubles it, "
           "coarse quadruples it)");
   s.real("wake_spacing_ratio")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid", "wing_c_h"})
       .unit("-")
       .byDefault(1.0)
       .atLeast(1.0)
@@ -110,6 +125,7 @@ ParamSchema gridSchema() {
           "outflow (for viscous grids, whose wall spacing would make the far wake's cells "
           "needles)");
   s.real("wake_aspect_ratio")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid"})
       .unit("-")
       .byDefault(200.0)
       .atLeast(0.0)
@@ -120,6 +136,7 @@ ParamSchema gridSchema() {
           "explicitly; at 0 they reach aspect ratios of 1e4 and the NACA 0012 at M 0.5, alpha "
           "0, falls 8.2 orders in 3000 cycles, at 200 it falls 12 in 1261");
   s.real("orthogonal_wall_chords")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid", "wing_c_h"})
       .unit("c")
       .optional()
       .atLeast(0.0)
@@ -130,6 +147,7 @@ ParamSchema gridSchema() {
           "airfoil_c_grid (0 on a section whose wall normal turns more than 20 deg from one "
           "point to the next: too few points round its leading edge), 0 for wing_c_h");
   s.real("far_field_follows_normals")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid", "wing_c_h"})
       .unit("-")
       .optional()
       .atLeast(0.0)
@@ -142,6 +160,7 @@ ParamSchema gridSchema() {
           "NACA 0012 at M 0.5, alpha 0, 25 counts of drag instead of 0.6; 0 on a section whose "
           "wall normal turns more than 20 deg from one point to the next), 0 for wing_c_h");
   s.real("wall_y_plus")
+      .appliesWith("generator", {"naca_c_grid", "airfoil_c_grid", "flat_plate", "wing_c_h"})
       .unit("-")
       .optional()
       .above(0.0)
@@ -150,37 +169,44 @@ ParamSchema gridSchema() {
           "Reynolds number, dy = y+ c / (Re sqrt(cf / 2)), cf = 0.026 Re^(-1/7) (the turbulent "
           "flat plate at x = c, White, Fluid Mechanics, Eq. 7.45)");
   s.integer("points_plate")
+      .appliesWith("generator", {"flat_plate"})
       .unit("-")
       .byDefault(97)
       .atLeast(3)
       .doc("flat_plate: points along the plate");
   s.integer("points_upstream")
+      .appliesWith("generator", {"flat_plate"})
       .unit("-")
       .byDefault(33)
       .atLeast(3)
       .doc("flat_plate: points ahead of the plate");
   s.real("upstream_chords")
+      .appliesWith("generator", {"flat_plate"})
       .unit("c")
       .byDefault(0.5)
       .above(0.0)
       .doc("flat_plate: length of the block ahead of the leading edge");
   s.real("height_chords")
+      .appliesWith("generator", {"flat_plate"})
       .unit("c")
       .byDefault(1.0)
       .above(0.0)
       .doc("flat_plate: height of the domain above the plate");
   s.real("leading_edge_spacing_chords")
+      .appliesWith("generator", {"flat_plate"})
       .unit("c")
       .byDefault(2e-3)
       .above(0.0)
       .doc("flat_plate: length of the cells next to the leading edge, on both sides");
   s.choice("level")
+      .appliesWith("generator", {"wing_c_h"})
       .oneOf({"coarse", "medium", "fine"})
       .byDefault("medium")
       .doc(
           "wing_c_h: the refinement level; each doubles the cells of the one before in every "
           "direction (a Richardson study is this one key)");
   s.integer("cells_section")
+      .appliesWith("generator", {"wing_c_h"})
       .unit("-")
       .byDefault(64)
       .atLeast(8)
@@ -190,35 +216,41 @@ ParamSchema gridSchema() {
           "ONERA M6's medium level 64 a side put the shocks at eta 0.80-0.90 3.8-3.9 % chord "
           "aft of the measured ones, the fine level's 128 within 1.8 %");
   s.integer("cells_wake")
+      .appliesWith("generator", {"wing_c_h"})
       .unit("-")
       .byDefault(8)
       .atLeast(1)
       .atMost(1024)
       .doc("wing_c_h: cells on each wake cut at the coarse level");
   s.integer("cells_normal")
+      .appliesWith("generator", {"wing_c_h"})
       .unit("-")
       .byDefault(16)
       .atLeast(2)
       .atMost(1024)
       .doc("wing_c_h: cells from the wall to the far field at the coarse level");
   s.integer("cells_span")
+      .appliesWith("generator", {"wing_c_h"})
       .unit("-")
       .byDefault(16)
       .atLeast(2)
       .atMost(1024)
       .doc("wing_c_h: cells from the root to the tip at the coarse level");
   s.integer("cells_beyond_tip")
+      .appliesWith("generator", {"wing_c_h"})
       .unit("-")
       .byDefault(8)
       .atLeast(1)
       .atMost(1024)
       .doc("wing_c_h: cells from the tip to the far field at the coarse level");
   s.real("far_field_root_chords")
+      .appliesWith("generator", {"wing_c_h"})
       .unit("root chords")
       .byDefault(20.0)
       .atLeast(20.0)
       .doc("wing_c_h: distance of the far field from the wing, in root chords");
   s.real("tip_spacing")
+      .appliesWith("generator", {"wing_c_h"})
       .unit("-")
       .byDefault(0.25)
       .above(0.0)
@@ -266,7 +298,7 @@ GridSet buildGrid(const ParamSet& p, const GridRequest& r) {
     g.fail("boundary_file", "boundary_file goes with plot3d (a CGNS file has its own conditions)");
   GridSet out;
   // The first cell's height [c]: given, or from a target y+ at the flight Reynolds number.
-  double wall_spacing = g.real("wall_spacing_chords");
+  double wall_spacing = g.has("wall_spacing_chords") ? g.real("wall_spacing_chords") : 0.0;
   if (g.has("wall_y_plus")) {
     if (!g.isDefault("wall_spacing_chords"))
       g.fail("wall_y_plus", "give either wall_spacing_chords or wall_y_plus, not both");
@@ -328,9 +360,10 @@ GridSet buildGrid(const ParamSet& p, const GridRequest& r) {
         w.wall_spacing_fine * double(4 >> w.level) / c);
   } else if (generate) {
     NacaCGridSettings n;
-    n.naca = g.string("naca");
-    n.trailing_edge =
-        g.string("trailing_edge") == "sharp" ? NacaTrailingEdge::Sharp : NacaTrailingEdge::Closed;
+    if (g.has("naca")) n.naca = g.string("naca");
+    n.trailing_edge = g.has("trailing_edge") && g.string("trailing_edge") == "sharp"
+                          ? NacaTrailingEdge::Sharp
+                          : NacaTrailingEdge::Closed;
     std::optional<SectionTable> section;
     if (g.string("generator") == "airfoil_c_grid") {
       if (!g.has("section_file")) g.fail("generator", "airfoil_c_grid needs section_file");
@@ -340,11 +373,6 @@ GridSet buildGrid(const ParamSet& p, const GridRequest& r) {
         g.fail("section_file", e.what());
       }
       n.section = &*section;
-      if (n.trailing_edge == NacaTrailingEdge::Sharp)
-        g.fail("trailing_edge",
-               "trailing_edge is for generator naca_c_grid (a section file gives its own)");
-    } else if (g.has("section_file")) {
-      g.fail("section_file", "section_file is for generator airfoil_c_grid");
     }
     // A refinement r doubles (r > 0) or halves (r < 0) the intervals in both directions r times
     // and scales the wall spacing alike: one key for a grid family a factor 2 apart.

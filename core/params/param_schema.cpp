@@ -1,4 +1,5 @@
 // ParamSpec and ParamSchema: declaring what a section accepts.
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <set>
@@ -155,6 +156,34 @@ ParamSpec& ParamSpec::nested(ParamSchema schema) {
 ParamSpec& ParamSpec::pluginKind(std::string kind) {
   plugin_kind_ = std::move(kind);
   return *this;
+}
+
+ParamSpec& ParamSpec::appliesWith(std::string key, std::vector<std::string> values) {
+  conditions_.push_back({std::move(key), std::move(values)});
+  return *this;
+}
+
+std::string ParamSpec::conditionText() const {
+  std::string out;
+  for (const Condition& c : conditions_) {
+    if (!out.empty()) out += " or ";
+    out += c.key;
+    for (std::size_t k = 0; k < c.values.size(); ++k)
+      out += (k == 0 ? " " : k + 1 == c.values.size() ? " or " : ", ") + c.values[k];
+  }
+  return out;
+}
+
+bool ParamSpec::appliesIn(const ParamSet& section) const {
+  if (conditions_.empty()) return true;
+  for (const Condition& c : conditions_) {
+    if (!section.has(c.key)) continue;
+    if (c.values.empty()) return true;
+    const ParamValue& v = section.value(c.key);
+    if (const auto* text = std::get_if<std::string>(&v))
+      if (std::find(c.values.begin(), c.values.end(), *text) != c.values.end()) return true;
+  }
+  return false;
 }
 
 std::string ParamSpec::rangeText() const {

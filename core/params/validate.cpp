@@ -214,16 +214,14 @@ ParamSet validateSection(const ParamSchema& schema, const io::YamlNode* map,
     }
   }
 
-  for (const auto& spec : schema.specs()) {
-    if (map && map->find(spec.name())) continue;
+  // An absent key: its default (a Plugin default builds that plugin), or an error when required.
+  auto setDefault = [&](const ParamSpec& spec) {
     if (spec.type() == ParamType::Plugin && spec.defaultValue()) {
       const std::string& name = std::get<std::string>(*spec.defaultValue());
       if (auto nested = validatePlugin(spec, nullptr, name, keyPath(spec.name()), here, base_dir,
                                        diagnostics, lookup))
         params.set(spec.name(), nested, here, true);
-      continue;
-    }
-    if (spec.defaultValue()) {
+    } else if (spec.defaultValue()) {
       params.set(spec.name(), *spec.defaultValue(), here, true);
     } else if (spec.isRequired()) {
       std::string message = "missing required key: " + spec.expected();
@@ -231,6 +229,31 @@ ParamSet validateSection(const ParamSchema& schema, const io::YamlNode* map,
       if (!section.owner.empty()) message += ", for " + section.owner;
       diagnostics.error(here, keyPath(spec.name()), message);
     }
+  };
+  // Defaults: the keys that always apply first, so that a choice a condition reads (given or
+  // defaulted) is settled before the keys it governs get theirs.
+  for (const bool conditional : {false, true})
+    for (const auto& spec : schema.specs()) {
+      if (spec.conditions().empty() == conditional) continue;
+      if (map && map->find(spec.name())) continue;
+      if (!spec.appliesIn(params)) continue;
+      setDefault(spec);
+    }
+  // A key given where it does not apply (a flat-plate key with a NACA generator).
+  for (const auto& spec : schema.specs()) {
+    if (!params.has(spec.name()) || params.isDefault(spec.name()) || spec.appliesIn(params))
+      continue;
+    std::string has;
+    std::vector<std::string> named;
+    for (const auto& c : spec.conditions()) {
+      if (!params.has(c.key) || std::find(named.begin(), named.end(), c.key) != named.end())
+        continue;
+      named.push_back(c.key);
+      has += (has.empty() ? "" : ", ") + c.key + " " + formatValue(params.value(c.key));
+    }
+    diagnostics.error(params.where(spec.name()), keyPath(spec.name()),
+                      "applies only with " + spec.conditionText() + "; this section has " +
+                          (has.empty() ? "none of them" : has) + owner_note);
   }
   return params;
 }

@@ -55,10 +55,10 @@ INSTANTIATE_TEST_SUITE_P(Files, WorkflowErrors,
                                            "unknown_section", "many_errors", "harmonic_k_and_omega",
                                            "missing_section", "bad_case_name", "mode_file_missing",
                                            "geometry_errors", "wing_grid_without_geometry",
-                                           "cgns_missing", "output_too_large",
-                                           "nastran_without_bulk_data", "plate_without_geometry",
-                                           "compare_with_twice", "strip_supersonic",
-                                           "sweep_also_bad"),
+                                           "grid_key_of_another_generator", "cgns_missing",
+                                           "output_too_large", "nastran_without_bulk_data",
+                                           "plate_without_geometry", "compare_with_twice",
+                                           "strip_supersonic", "sweep_also_bad"),
                          [](const auto& info) { return test::gtestName(info.param); });
 
 }  // namespace

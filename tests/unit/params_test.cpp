@@ -130,6 +130,48 @@ TEST(ValidateSection, EveryErrorOfASectionIsReportedAtOnce) {
   EXPECT_EQ(d.messages.size(), 4u);  // unknown key, steps, sense, and amplitude_m_s missing
 }
 
+// One section for several sources (the grid's generators): a key applies with its source only.
+ParamSet checkSources(const std::string& yaml, Diagnostics& d) {
+  ParamSchema s;
+  s.choice("generator").oneOf({"plate", "wing"}).optional().doc("Build it");
+  s.path("file").optional().doc("Or read it");
+  s.integer("points_plate").appliesWith("generator", {"plate"}).byDefault(9).doc("Plate");
+  s.real("span").appliesWith("generator", {"wing"}).required().doc("Wing span");
+  s.real("unit").appliesWith("file").appliesWith("generator", {"wing"}).byDefault(1.0).doc("U");
+  const io::YamlNode root = test::parse(yaml);
+  return validateSection(s, root.find("grid"), SectionRef{"grid", "", root.where}, "/tmp", d);
+}
+
+TEST(ValidateSection, AKeyOfAnotherSourceGetsNoDefaultAndIsRefusedWhenGiven) {
+  Diagnostics d;
+  const ParamSet plate = checkSources("grid:\n  generator: plate\n", d);
+  EXPECT_TRUE(d.messages.empty());
+  EXPECT_EQ(plate.integer("points_plate"), 9);  // its default
+  EXPECT_FALSE(plate.has("span"));              // required, but for the wing only
+  EXPECT_FALSE(plate.has("unit"));
+
+  const ParamSet file = checkSources("grid:\n  file: g.xyz\n", d);
+  EXPECT_TRUE(d.messages.empty());
+  EXPECT_FALSE(file.has("points_plate"));
+  EXPECT_EQ(file.real("unit"), 1.0);  // either condition makes it apply
+
+  checkSources("grid:\n  generator: wing\n", d);
+  ASSERT_EQ(d.messages.size(), 1u);
+  EXPECT_THAT(d.messages[0], HasSubstr("grid.span: missing required key"));
+
+  d = Diagnostics{};
+  checkSources("grid:\n  points_plate: 5\n  generator: wing\n  span: 2\n  file: g.xyz\n", d);
+  ASSERT_EQ(d.messages.size(), 1u);
+  EXPECT_THAT(d.messages[0], HasSubstr("test.yaml:2:17: error: grid.points_plate: applies only "
+                                       "with generator plate; this section has generator "
+                                       "\"wing\""));
+  d = Diagnostics{};
+  checkSources("grid:\n  unit: 2\n", d);
+  ASSERT_EQ(d.messages.size(), 1u);
+  EXPECT_THAT(d.messages[0], HasSubstr("grid.unit: applies only with file or generator wing; "
+                                       "this section has none of them"));
+}
+
 TEST(ParamSet, ReadingAnUndeclaredParameterIsAnError) {
   Diagnostics d;
   const ParamSet p = check("gust:\n  amplitude_m_s: 2\n", d);

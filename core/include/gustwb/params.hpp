@@ -68,6 +68,16 @@ class GUSTWB_API ParamSpec {
   // (byDefault("hllew")) is the plugin used, with its defaults, when the key is absent.
   ParamSpec& nested(ParamSchema schema);
   ParamSpec& pluginKind(std::string kind);
+  // The key applies only when the section's `key` is given with one of `values` (with any value
+  // when `values` is empty); with several calls, when any of them holds. A key that does not
+  // apply gets no default, is not printed in the resolved workflow, and giving it is an error
+  // that says what it is for (the grid generators' keys, one section for all of them).
+  ParamSpec& appliesWith(std::string key, std::vector<std::string> values = {});
+
+  struct Condition {
+    std::string key;
+    std::vector<std::string> values;  // empty: any value
+  };
 
   const std::string& name() const { return name_; }
   ParamType type() const { return type_; }
@@ -80,6 +90,12 @@ class GUSTWB_API ParamSpec {
   std::size_t listSize() const { return list_size_; }
   const ParamSchema* nestedSchema() const { return nested_.get(); }
   const std::string& pluginKindName() const { return plugin_kind_; }
+  const std::vector<Condition>& conditions() const { return conditions_; }
+  // The conditions as a reader says them: "generator naca_c_grid or airfoil_c_grid, or plot3d"
+  // ("" when the key always applies).
+  std::string conditionText() const;
+  // Whether the key applies among the section's values (true when it has no conditions).
+  bool appliesIn(const ParamSet& section) const;
 
   // What a valid value looks like: "a real number > 0 [m/s]", "one of: roe, hlle".
   std::string expected() const;
@@ -102,6 +118,7 @@ class GUSTWB_API ParamSpec {
   std::size_t list_size_ = 0;
   std::shared_ptr<const ParamSchema> nested_;
   std::string plugin_kind_;
+  std::vector<Condition> conditions_;
 };
 
 class GUSTWB_API ParamSchema {
