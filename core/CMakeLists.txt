@@ -45,6 +45,7 @@ add_library(gustwb_core SHARED
   mesh/block_split.cpp
   mesh/grid_sources.cpp
   mesh/grid_quality.cpp
+  mesh/gust_resolution.cpp
   mesh/face_patch.cpp
   geometry/geometry_section.cpp
   geometry/wing_surface.cpp

@@ -26,6 +26,7 @@ target_compile_definitions(gustwb_test_support PUBLIC
 
 add_executable(unit_tests
   unit/welch_psd_test.cpp
+  unit/gust_resolution_test.cpp
   unit/flow_block_lines_test.cpp
   unit/gust_profiles_test.cpp
   unit/gust_file_test.cpp
@@ -533,6 +534,15 @@ add_test(NAME cli.gust_between_steps_is_refused
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_expect_status.cmake)
 set_tests_properties(cli.gust_between_steps_is_refused PROPERTIES
   PASS_REGULAR_EXPRESSION "run_gust_between_steps.yaml:[0-9]+:[0-9]+: error: time.dt: the gust 'one_minus_cosine' \\(25 c long, s = -3 to 22 c\\) is crossed in 2.5 steps of dt = 10 c/V: too few to see it[^\n]*dt <= 1.25 c/V")
+# A gust shorter than the cells about the body is refused before the cruise, at the grid's
+# generator (exit 1).
+add_test(NAME cli.gust_shorter_than_cells_is_refused
+         COMMAND ${CMAKE_COMMAND} -DGUSTWB=$<TARGET_FILE:gustwb>
+                 -DWORKFLOW=${CMAKE_CURRENT_SOURCE_DIR}/errors/run_gust_shorter_than_cells.yaml
+                 -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/runs/gust_shorter_than_cells
+                 -DEXPECTED_STATUS=1 -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_expect_status.cmake)
+set_tests_properties(cli.gust_shorter_than_cells_is_refused PROPERTIES
+  PASS_REGULAR_EXPRESSION "run_gust_shorter_than_cells.yaml:17:16: error: aerodynamics.grid.generator: the gust rises and falls over 0.6 c, and of the [0-9]+ cells within a chord of the walls the longest along the stream is 0.8[0-9]* c \\(block 1, cell \\([0-9]+, [0-9]+, [0-9]+\\)\\): 0.75 cells a length: too few to carry it")
 # An output that cannot be written is its own exit status, 4 (here the run directory itself).
 add_test(NAME cli.write_failure_exits_4
          COMMAND ${CMAKE_COMMAND} -DGUSTWB=$<TARGET_FILE:gustwb>

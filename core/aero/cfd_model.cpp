@@ -13,6 +13,7 @@
 #include "io/flow_solution.hpp"
 #include "mesh/grid_quality.hpp"
 #include "mesh/grid_sources.hpp"
+#include "mesh/gust_resolution.hpp"
 
 namespace gustwb {
 
@@ -310,6 +311,7 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   request.multigrid_levels = int(p.integer("multigrid_levels"));
   request.log = context_.log;
   mesh::GridSet grid = mesh::buildGrid(p, request);
+  grid_params_ = p.section("grid");
   const std::vector<flow::FaceKinds>& kinds = grid.kinds;
   for (std::size_t b = 0; b < grid.blocks.size(); ++b)
     for (int f = 0; f < 6; ++f)
@@ -507,11 +509,50 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
 
 CfdModel::~CfdModel() = default;
 
+void CfdModel::checkGustOnGrid(const GustExtent& gust) const {
+  const double length = gust.resolvedLength();  // [c]
+  if (!(length > 0.0)) return;
+  // The walls' bounding box grown by one chord: where the flow the loads come from sees the gust.
+  Eigen::AlignedBox3d near;
+  for (const auto& w : flow::wallForces(solver_->blocks(), solver_->boundaries(),
+                                        solver_->freestream(), solver_->viscous()))
+    near.extend(w.centre);
+  if (near.isEmpty()) return;
+  near.min().array() -= 1.0;
+  near.max().array() += 1.0;
+  std::vector<const mesh::StructuredBlock*> grids;
+  for (const auto& b : solver_->blocks()) grids.push_back(&b.grid);
+  const mesh::StreamwiseCell longest = mesh::longestStreamwiseCell(grids, near);
+  if (!(longest.dx > 0.0)) return;
+  const double cells = length / longest.dx;
+  const std::string what = fmt::format(
+      "the gust rises and falls over {:.4g} c, and of the {} cells within a chord of the walls "
+      "the longest along the stream is {:.4g} c (block {}, cell ({}, {}, {})): {:.3g} cells a "
+      "length",
+      length, longest.cells_near, longest.dx, longest.block + 1, longest.cell[0] + 1,
+      longest.cell[1] + 1, longest.cell[2] + 1, cells);
+  const char* source = grid_params_.has("generator") ? "generator"
+                       : grid_params_.has("plot3d")  ? "plot3d"
+                                                     : "cgns";
+  if (cells < mesh::kGustCellsRefused)
+    grid_params_.fail(source, fmt::format("{}: too few to carry it (at least {:.0f}, {:.0f} for "
+                                          "its peak); refine the grid about the body",
+                                          what, mesh::kGustCellsRefused, mesh::kGustCellsWarned));
+  if (cells < mesh::kGustCellsWarned)
+    context_.log->warn(
+        "{}: its peak is underestimated; {:.0f} cells a length need cells of "
+        "{:.3g} c",
+        what, mesh::kGustCellsWarned, length / mesh::kGustCellsWarned);
+  else
+    context_.log->info("grid: {}", what);
+}
+
 void CfdModel::bind(const StructuralModel& structure, const std::vector<Mode>& modes,
                     const GustProfile& gust) {
   structure_ = &structure;
   gust_ = &gust;
   gusty_ = gust.extent().peak > 0.0;
+  if (gusty_) checkGustOnGrid(gust.extent());
   modes_ = modes;
   plunge_.clear();
   pitch_.clear();

@@ -72,6 +72,9 @@ class CfdModel final : public AerodynamicModel {
   void writeSpanLoads() const;  // 3D with a wing: spanload.csv and sections.csv
   void threeDLoads(flow::Coefficients& k, AeroLoads& loads) const;  // CY, Cl, Cn, root moments
   std::unique_ptr<flow::UnsteadyFlow> makeUnsteady();  // the dual-time solver as configured
+  // Refuses (at the grid's source key) a gust too short for the cells about the body, warns
+  // below 20 cells a length (mesh/gust_resolution.hpp).
+  void checkGustOnGrid(const GustExtent& gust) const;
 
   PluginContext context_;
   ReferenceCondition reference_;
@@ -83,6 +86,7 @@ class CfdModel final : public AerodynamicModel {
   bool half_model_ = false;      // 3D, y >= 0 with a symmetry plane: forces are doubled
   bool three_d_ = false;
   std::string quality_report_;                          // the grid's (mesh/grid_quality.hpp)
+  ParamSet grid_params_;  // the workflow's grid section, for messages placed at its keys
   std::map<std::string, std::string> patch_component_;  // "block/face" -> its walls' component
   // The wing's walls, for the span loads, root moments and cuts: the faces of the component
   // "wing" when the grid names one (a wing-body's body left out), else every wall.

@@ -212,6 +212,11 @@ int run(const RunOptions& options) {
             "before is in {}",
             kExitWriteFailed, dir.string());
         return kExitWriteFailed;
+      } catch (const InputError& e) {
+        // A mistake in the workflow that only the bound models could see (at its key).
+        for (const auto& d : e.diagnostics()) log->error("{}", d);
+        log->error("the run stopped: the workflow has the error above");
+        return kExitBadInput;
       } catch (const Error& e) {
         // The run had started: what stops it now is the numerics (a diverged flow, a force
         // that is not finite) or the disk, not the input. Keep it in the log too.

@@ -23,4 +23,6 @@ Error::Error(std::vector<std::string> diagnostics) : diagnostics_(std::move(diag
 
 Error::~Error() = default;
 
+InputError::~InputError() = default;
+
 }  // namespace gustwb

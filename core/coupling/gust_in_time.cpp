@@ -16,11 +16,10 @@ void checkGustInTime(const GustExtent& gust, const std::string& gust_name, const
         "the gust '{}' begins at s = {:.4g} c, after the run's last step (t = {:.4g} c/V): the "
         "run never meets it (raise time.steps to at least {})",
         gust_name, gust.s_begin, t_end, std::ceil(gust.s_end < 1e300 ? gust.s_end / dt : 0.0));
-  if (!gust.continuous) return;
-  if (!(gust.feature_length > 0.0) && !std::isfinite(gust.s_end)) return;
   // The shortest rise and fall the gust has (a pulse, a wavelength), or its whole length.
+  const double length = gust.resolvedLength();  // [c]
+  if (!(length > 0.0)) return;
   const bool whole = !(gust.feature_length > 0.0);
-  const double length = whole ? gust.s_end - gust.s_begin : gust.feature_length;  // [c]
   const double steps = length / dt;
   const std::string what =
       whole ? fmt::format(

@@ -82,7 +82,7 @@ void ParamSet::fail(std::string_view name, const std::string& message) const {
   if (!text.empty()) text += ": ";
   text += "error: " + (section_.empty() ? "" : section_ + ".") + std::string(name) + ": " + message;
   if (!owner_.empty()) text += " (" + owner_ + ")";
-  throw Error(text);
+  throw InputError(text);
 }
 
 }  // namespace gustwb

@@ -37,4 +37,13 @@ class GUSTWB_API Error : public std::exception {
   std::string what_;
 };
 
+// A mistake in the input placed at its key (ParamSet::fail), wherever it is found: when a check
+// can only be made once the models are bound (a gust against the grid's cells), the run stops
+// with it as bad input (exit 1), not as a numerical stop.
+class GUSTWB_API InputError : public Error {
+ public:
+  using Error::Error;
+  ~InputError() override;
+};
+
 }  // namespace gustwb

@@ -46,6 +46,14 @@ struct GustExtent {
   // Frozen in the air: a function of s alone. Not frozen: of the query's t* too (then the
   // extent is of s = t* at the reference point).
   bool frozen = true;
+
+  // The length the time step and the grid must resolve [c]: feature_length, else the whole
+  // extent; 0 when there is none to resolve (a discontinuous gust, an endless one stating none).
+  double resolvedLength() const {
+    if (!continuous) return 0.0;
+    if (feature_length > 0.0) return feature_length;
+    return s_end < std::numeric_limits<double>::infinity() ? s_end - s_begin : 0.0;
+  }
 };
 
 // What a stochastic gust (continuous turbulence) draws its realisations from, so that the
