@@ -13,6 +13,7 @@ add_library(gustwb_render SHARED
   field_snapshot.cpp
   field_series.cpp
   scene.cpp
+  colour_maps.cpp
   field_images.cpp
   mode_images.cpp
   run_renderer.cpp)

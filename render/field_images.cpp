@@ -104,7 +104,7 @@ ColourScale writePressureImage(const FieldSnapshot& snapshot, const ImageSetting
     widen(snapshot.wall->GetCellData()->GetArray("Cp"));
   scale.data = {lo, hi};
   scale.bar = nonEmpty(scale.data);
-  auto lut = lookupTable(scale.bar);
+  auto lut = lookupTable(scale.bar, ColourMap::CoolToWarm);
   auto colourBy = [&](auto* mapper) {
     mapper->SetLookupTable(lut);
     mapper->SetScalarModeToUseCellFieldData();
@@ -225,7 +225,7 @@ ColourScale writeDeformationImage(const FieldSnapshot& snapshot, const ImageSett
   magnitude->GetRange(r);
   scale.data = {r[0], r[1]};
   scale.bar = nonEmpty(scale.data);
-  auto lut = lookupTable(scale.bar);
+  auto lut = lookupTable(scale.bar, ColourMap::Viridis);
 
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputData(section ? sectionLines(shown) : shown);

@@ -92,7 +92,7 @@ std::vector<std::filesystem::path> writeModeImages(const AircraftGeometry& geome
     shown->GetPointData()->SetScalars(w);
 
     Scene scene(settings);
-    const auto lut = lookupTable({-1.0, 1.0});
+    const auto lut = lookupTable({-1.0, 1.0}, ColourMap::CoolToWarm);
     vtkNew<vtkPolyDataMapper> mapper;
     mapper->SetInputData(shown);
     mapper->SetLookupTable(lut);

@@ -4,22 +4,13 @@
 #include <cmath>
 
 #include <vtkCamera.h>
+#include <vtkDoubleArray.h>
 #include <vtkProperty2D.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
 namespace gustwb::render {
-
-// A blue-to-red table over the range.
-vtkSmartPointer<vtkLookupTable> lookupTable(std::array<double, 2> range) {
-  auto lut = vtkSmartPointer<vtkLookupTable>::New();
-  lut->SetHueRange(0.667, 0.0);
-  lut->SetNumberOfTableValues(256);
-  lut->SetRange(range[0], range[1]);
-  lut->Build();
-  return lut;
-}
 
 // A colour range that shows something: a field constant to round-off (a rigid translation's
 // displacement, the cruise's zero) gets one colour, the middle of a range 1e-3 of its value
@@ -51,7 +42,13 @@ void Scene::addColourBar(vtkLookupTable* lut, const std::string& title) {
   vtkNew<vtkScalarBarActor> bar;
   bar->SetLookupTable(lut);
   bar->SetTitle(title.c_str());
-  bar->SetNumberOfLabels(5);
+  // Round labels (issue 21): 1, 2 or 5 times a power of ten, at their values.
+  const std::vector<double> ticks = roundTicks({lut->GetRange()[0], lut->GetRange()[1]});
+  vtkNew<vtkDoubleArray> labels;
+  for (double t : ticks) labels->InsertNextValue(t);
+  bar->SetCustomLabels(labels);
+  bar->UseCustomLabelsOn();
+  bar->SetLabelFormat("%g");
   bar->GetTitleTextProperty()->SetColor(0.0, 0.0, 0.0);
   bar->GetLabelTextProperty()->SetColor(0.0, 0.0, 0.0);
   bar->GetTitleTextProperty()->SetFontSize(18);

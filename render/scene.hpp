@@ -1,8 +1,8 @@
 // The off-screen scene every 3D image of a run is drawn in: a white window of the image
-// settings' size, a caption at the top left, a colour bar on the right, a blue-to-red colour
-// table, and the camera presets (a section from its side; a 3D body from the top, the front,
-// or isometric: from ahead, left and above), placed from fixed bounds so that frames of a
-// series share one view.
+// settings' size, a caption at the top left, a colour bar on the right with round labels
+// (render/colour_maps.hpp), and the camera presets (a section from its side; a 3D body from the
+// top, the front, or isometric: from ahead, left and above), placed from fixed bounds so that
+// frames of a series share one view.
 #pragma once
 
 #include <array>
@@ -15,12 +15,10 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
+#include "render/colour_maps.hpp"
 #include "render/image_settings.hpp"
 
 namespace gustwb::render {
-
-// A blue-to-red table over the range.
-vtkSmartPointer<vtkLookupTable> lookupTable(std::array<double, 2> range);
 
 // A colour range that shows something: a field constant to round-off (a rigid translation's
 // displacement, the cruise's zero) gets one colour, the middle of a range 1e-3 of its value

@@ -567,6 +567,7 @@ add_subdirectory(bench)
 # pixels, all on the private display it starts when there is none (CI has no DISPLAY).
 add_executable(render_tests
   render/render_test_support.cpp
+  render/colour_maps_test.cpp
   render/line_plot_test.cpp
   render/field_output_test.cpp
   render/surface_image_test.cpp)

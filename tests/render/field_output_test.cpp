@@ -233,11 +233,12 @@ TEST_F(FieldOutput, ImagesHaveTheirSizeAreNotBlankAndTheColourBarSpansTheData) {
   EXPECT_EQ(scale.title, "Cp [-]");
   EXPECT_DOUBLE_EQ(scale.bar[0], cp[0]);
   EXPECT_DOUBLE_EQ(scale.bar[1], cp[1]);
-  // The bar is drawn: blue at its foot, red at its head (the table runs blue to red).
+  // The bar is drawn: cool-to-warm's blue at its foot, its red at its head (Moreland's end
+  // points, 8 bits a channel).
   const Image image = readPng(png);
   const double column = 0.84 * image.width + 0.025 * image.width;
-  EXPECT_TRUE(nearColour(image, column, (1.0 - 0.14) * image.height, {0, 0, 255}, 6));
-  EXPECT_TRUE(nearColour(image, column, (1.0 - 0.86) * image.height, {255, 0, 0}, 6));
+  EXPECT_TRUE(nearColour(image, column, (1.0 - 0.14) * image.height, {59, 76, 192}, 6));
+  EXPECT_TRUE(nearColour(image, column, (1.0 - 0.86) * image.height, {180, 4, 38}, 6));
   // The deformation image's bar spans |displacement| [m] (chord 1 m), not magnified.
   const ColourScale deformation =
       writeDeformationImage(snapshot, settings, dir_ / "deformation_again.png");
