@@ -1,5 +1,5 @@
 // The time histories of a run as plots (the paper's Figs. 5, 7, 8 and 9): one PNG a quantity
-// in RUN_DIR/plots/, against time in seconds, with every history of the run overlaid
+// in RUN_DIR/plots/, against time in seconds and in c/V, with every history of the run overlaid
 // (history.csv of the main run and history_<model>.csv of a compare_with run).
 #pragma once
 
@@ -20,7 +20,9 @@ std::vector<HistoryRun> findHistories(const std::filesystem::path& run_dir,
                                       const std::string& main_label);
 
 // Writes plots/<quantity>.png for CL, CD, Cm, dn, z, theta, the gust velocity, every q_i and
-// F_i (a column that is zero throughout in every run is left out, but for the q_i and F_i).
+// F_i (a column that is zero throughout in every run is left out, but for the q_i and F_i),
+// against t [s] with t [c/V] on a second axis at the top; and, where the angle of attack moves
+// (alpha [deg] varies), plots/CL_alpha.png and plots/Cm_alpha.png, each run's loop.
 // Returns the files written.
 std::vector<std::filesystem::path> writeHistoryPlots(const std::vector<HistoryRun>& runs,
                                                      const std::string& case_name,

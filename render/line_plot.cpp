@@ -77,6 +77,9 @@ PlotFrame writeLinePlot(const LinePlot& plot, const std::filesystem::path& png) 
   chart->SetTitle(plot.title);
   chart->GetTitleProperties()->SetFontSize(18);
   chart->SetShowLegend(plot.series.size() > 1 || !plot.series.front().name.empty());
+  // Outside the plot area: the chart narrows its axes to make room (issue 21: legends over the
+  // data).
+  chart->GetLegend()->SetInline(false);
   chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   chart->GetLegend()->GetLabelProperties()->SetFontSize(14);
@@ -130,6 +133,19 @@ PlotFrame writeLinePlot(const LinePlot& plot, const std::filesystem::path& png) 
     left->SetUnscaledRange(y_ends[0], y_ends[1]);
   else
     left->SetRange(y_ends[0], y_ends[1]);
+  // The chart shows only the axes its plots use unless told which (AutoAxes off).
+  chart->SetAutoAxes(false);
+  chart->GetAxis(vtkAxis::RIGHT)->SetVisible(false);
+  chart->GetAxis(vtkAxis::TOP)->SetVisible(false);
+  if (!plot.x2_label.empty() && !plot.log_x) {
+    vtkAxis* top = chart->GetAxis(vtkAxis::TOP);
+    top->SetVisible(true);
+    top->SetTitle(plot.x2_label);
+    top->GetTitleProperties()->SetFontSize(16);
+    top->GetLabelProperties()->SetFontSize(14);
+    top->SetBehavior(vtkAxis::FIXED);
+    top->SetRange(plot.x2_per_x * xr[0], plot.x2_per_x * xr[1]);
+  }
   window->Render();
   writeWindowPng(window, png);
 

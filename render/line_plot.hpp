@@ -1,5 +1,6 @@
-// A line plot as a PNG, drawn off screen with VTK's charts: axis titles with units, a legend,
-// several series overlaid (each with its own x), optionally a reversed y axis (Cp plots).
+// A line plot as a PNG, drawn off screen with VTK's charts: axis titles with units, a legend
+// beside the plot area (never over the data), several series overlaid (each with its own x),
+// optionally a reversed y axis (Cp plots) and a second x axis in other units.
 #pragma once
 
 #include <array>
@@ -22,6 +23,10 @@ struct LinePlot {
   std::vector<Series> series;
   bool reverse_y = false;  // the y axis growing downwards (Cp, as aerodynamicists plot it)
   bool log_x = false, log_y = false;  // logarithmic axes (spectra); non-positive values unshown
+  // A second x axis at the top, in other units of the same quantity (t in c/V over t in s):
+  // shown when its label is given, at x2 = x2_per_x x.
+  std::string x2_label;
+  double x2_per_x = 1.0;
   int width = 1000, height = 600;
 };
 
