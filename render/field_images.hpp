@@ -5,9 +5,9 @@
 //                the section coloured by Cp, seen from its side
 //   cp           2D only: Cp against x/c, upper and lower surface, the Cp axis reversed
 //   grid         3D only: the wall's grid and the symmetry plane's, at the cruise
-//   deformation  the wall where it is now, its displacement from the cruise magnified by a
-//                stated factor and coloured by its magnitude [m], over the undeformed wall in
-//                grey (2D: the section's outline and its motion)
+//   deformation  (drawn when the grid moves) the wall where it is now, its displacement from
+//                the cruise magnified by a stated factor and coloured by its magnitude [m],
+//                over the undeformed wall in grey (2D: the section's outline and its motion)
 //
 // The same scene at every output of a run (a fixed camera from the undeformed wall), so frames
 // make a movie.

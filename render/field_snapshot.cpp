@@ -147,7 +147,8 @@ void attachFrame(vtkDataObject* data, const FrameInfo& info) {
   const std::pair<const char*, double> values[] = {
       {"step", double(info.step)}, {"t [c/V]", info.t},
       {"t [s]", info.t_s},         {"CL", info.cl},
-      {"chord [m]", info.chord_m}, {"section_2d", info.section_2d}};
+      {"chord [m]", info.chord_m}, {"section_2d", info.section_2d},
+      {"moving", info.moving}};
   for (const auto& [key, value] : values) {
     vtkNew<vtkDoubleArray> a;
     a->SetName(key);
@@ -177,6 +178,8 @@ FrameInfo frameOf(vtkDataObject* data, const std::string& source) {
   info.cl = number("CL");
   info.chord_m = number("chord [m]");
   info.section_2d = number("section_2d") != 0.0;
+  if (vtkDataArray* moving = field->GetArray("moving"); moving && moving->GetNumberOfTuples() > 0)
+    info.moving = moving->GetTuple1(0) != 0.0;
   return info;
 }
 

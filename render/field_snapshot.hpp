@@ -7,7 +7,8 @@
 //   wall    the wall faces as quads: points [c] where the wall is now; cell data Cp, Mach;
 //           point data displacement [c] from the undeformed (cruise) wall
 //
-// Both carry the frame as field data: case, step, t [c/V], t [s], CL, chord [m], section_2d.
+// Both carry the frame as field data: case, step, t [c/V], t [s], CL, chord [m], section_2d,
+// moving (absent from the files of runs before it: read as moving).
 #pragma once
 
 #include <filesystem>
@@ -31,6 +32,7 @@ struct FrameInfo {
   double cl = 0.0;          // total lift coefficient
   double chord_m = 1.0;     // [m] per c
   bool section_2d = false;  // one cell thick in y: a section in the x-z plane
+  bool moving = true;       // the grid moves or deforms (a fixed one has no deformation to show)
 };
 
 struct FieldSnapshot {

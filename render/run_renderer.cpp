@@ -102,6 +102,7 @@ void RunRenderer::onFields(const OutputFrame& frame) {
   info.t_s = frame.t_s;
   info.cl = frame.loads ? frame.loads->cl : 0.0;
   info.chord_m = cfd->reference().chord;
+  info.moving = cfd->gridMoves();
   const FieldSnapshot snapshot = takeSnapshot(*cfd, info);
   if (!series_) series_ = std::make_unique<FieldSeries>(run_dir_ / "fields", resume_after_);
   series_->write(snapshot);
@@ -127,8 +128,11 @@ void RunRenderer::drawImages(const FieldSnapshot& snapshot) {
       writeGridImage(snapshot, settings_, folder / ("grid_" + tag + ".png"));
       ++images_written_;
     }
-    writeDeformationImage(snapshot, settings_, folder / ("deformation_" + tag + ".png"));
-    ++images_written_;
+    // A grid that never moves has no deformation to draw (issue 21: an empty image a frame).
+    if (snapshot.info.moving) {
+      writeDeformationImage(snapshot, settings_, folder / ("deformation_" + tag + ".png"));
+      ++images_written_;
+    }
   } catch (const Error& e) {
     imagesFailed(e.what());
   } catch (const std::exception& e) {

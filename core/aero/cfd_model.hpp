@@ -56,6 +56,8 @@ class CfdModel final : public AerodynamicModel {
   const mesh::StructuredBlock& undeformedGrid(std::size_t block) const;
   std::vector<Eigen::Vector3d> gridVelocity(std::size_t block) const;
   const ReferenceCondition& reference() const { return reference_; }
+  // Anything moves the grid (a structural mode or a forced motion), known from bind on.
+  bool gridMoves() const { return moves_; }
   std::vector<std::string> extraLoadNames() const override;
 
  private:
@@ -85,8 +87,8 @@ class CfdModel final : public AerodynamicModel {
   double reference_area_ = 1.0;  // [c^2]
   bool half_model_ = false;      // 3D, y >= 0 with a symmetry plane: forces are doubled
   bool three_d_ = false;
-  std::string quality_report_;                          // the grid's (mesh/grid_quality.hpp)
-  ParamSet grid_params_;  // the workflow's grid section, for messages placed at its keys
+  std::string quality_report_;  // the grid's (mesh/grid_quality.hpp)
+  ParamSet grid_params_;        // the workflow's grid section, for messages placed at its keys
   std::map<std::string, std::string> patch_component_;  // "block/face" -> its walls' component
   // The wing's walls, for the span loads, root moments and cuts: the faces of the component
   // "wing" when the grid names one (a wing-body's body left out), else every wall.

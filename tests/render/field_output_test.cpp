@@ -221,6 +221,7 @@ TEST_F(FieldOutput, ImagesHaveTheirSizeAreNotBlankAndTheColourBarSpansTheData) {
   snapshot.wall = readWall(dir_ / "fields" / "wall_000006.vtp");
   snapshot.info = frameOf(snapshot.wall, "wall_000006.vtp");
   EXPECT_TRUE(snapshot.info.section_2d);
+  EXPECT_TRUE(snapshot.info.moving);
   EXPECT_EQ(snapshot.info.step, 6);
   double cp[2];
   vtkStructuredGrid::SafeDownCast(snapshot.volume->GetBlock(0))
@@ -316,6 +317,11 @@ TEST(FieldOutputViscous, VolumesCarryTheEddyViscosity) {
     largest = std::max(largest, r[1]);
   }
   EXPECT_GT(largest, 10.0);  // a turbulent layer at Re 1e7: mu_t of tens of mu_inf and more
+  // A grid that never moves: its frame says so, and it gets a pressure image but no deformation
+  // image (issue 21); the pitching case's frames say they move.
+  EXPECT_FALSE(frameOf(readWall(dir / "fields" / "wall_000000.vtp"), "wall_000000.vtp").moving);
+  EXPECT_TRUE(std::filesystem::exists(dir / "images" / "pressure_000000.png"));
+  EXPECT_FALSE(std::filesystem::exists(dir / "images" / "deformation_000000.png"));
 }
 
 }  // namespace
