@@ -37,18 +37,22 @@ vtkSmartPointer<vtkLookupTable> lookupTable(std::array<double, 2> range, ColourM
 std::vector<double> roundTicks(std::array<double, 2> range) {
   const double span = range[1] - range[0];
   if (!(span > 0.0) || !std::isfinite(span)) return {range[0]};
-  // The smallest 1, 2 or 5 x 10^n step that gives at most 6 intervals.
+  auto ticksOf = [&](double step) {
+    std::vector<double> ticks;
+    const double tol = 1e-9 * step;
+    for (double n = std::ceil((range[0] - tol) / step); n * step <= range[1] + tol; n += 1.0)
+      ticks.push_back(std::abs(n) < 0.5 ? 0.0 : n * step);  // no "-0"
+    return ticks;
+  };
+  // The 1, 2 or 5 x 10^n steps from small to large: the first that gives at most 6 intervals,
+  // or the one before it when that leaves fewer than 3 ticks inside the range (0.02 to 1.4 by
+  // 0.5 has two; by 0.2, seven).
   const double decade = std::pow(10.0, std::floor(std::log10(span / 6.0)));
-  double step = decade;
-  for (double m : {1.0, 2.0, 5.0, 10.0}) {
-    step = m * decade;
-    if (span / step <= 6.0) break;
-  }
-  std::vector<double> ticks;
-  const double tol = 1e-9 * step;
-  for (double n = std::ceil((range[0] - tol) / step); n * step <= range[1] + tol; n += 1.0)
-    ticks.push_back(std::abs(n) < 0.5 ? 0.0 : n * step);  // no "-0"
-  return ticks;
+  const double steps[] = {0.5 * decade, decade, 2.0 * decade, 5.0 * decade, 10.0 * decade};
+  std::size_t k = 1;
+  while (span / steps[k] > 6.0) ++k;  // steps[4] = 10 decade > span / 6 always fits
+  auto ticks = ticksOf(steps[k]);
+  return ticks.size() >= 3 ? ticks : ticksOf(steps[k - 1]);
 }
 
 }  // namespace gustwb::render

@@ -20,7 +20,7 @@ enum class ColourMap { CoolToWarm, Viridis };
 // A 256-entry table over the range.
 vtkSmartPointer<vtkLookupTable> lookupTable(std::array<double, 2> range, ColourMap map);
 
-// Round values for a colour bar's labels: multiples of 1, 2 or 5 times a power of ten, 3 to 7 of
+// Round values for a colour bar's labels: multiples of 1, 2 or 5 times a power of ten, 3 to 8 of
 // them inside the range (the ends included when they fall on one).
 std::vector<double> roundTicks(std::array<double, 2> range);
 

@@ -3,16 +3,21 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkCellDataToPointData.h>
+#include <vtkContourFilter.h>
+#include <vtkCutter.h>
 #include <vtkDataSetMapper.h>
 #include <vtkDoubleArray.h>
 #include <vtkLookupTable.h>
 #include <vtkNew.h>
+#include <vtkPlane.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyDataMapper.h>
@@ -83,44 +88,121 @@ std::string caption(const FrameInfo& info) {
                      info.cl);
 }
 
-ColourScale writePressureImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
-                               const std::filesystem::path& png) {
-  Scene scene(settings);
-  ColourScale scale;
-  scale.title = "Cp [-]";
+namespace {
+
+// The cell field `name` of the frame's shown cells (the 2D volume, or the 3D wall): its range.
+std::array<double, 2> cellRange(const FieldSnapshot& snapshot, const char* name,
+                                const std::filesystem::path& png) {
   double lo = std::numeric_limits<double>::infinity(), hi = -lo;
   auto widen = [&](vtkDataArray* a) {
-    if (!a) throw Error(fmt::format("{}: the field output has no Cp", png.string()));
+    if (!a) throw Error(fmt::format("{}: the field output has no {}", png.string(), name));
     double r[2];
     a->GetRange(r);
     lo = std::min(lo, r[0]);
     hi = std::max(hi, r[1]);
   };
-  const bool section = snapshot.info.section_2d;
-  if (section)
+  if (snapshot.info.section_2d)
     for (unsigned b = 0; b < snapshot.volume->GetNumberOfBlocks(); ++b)
-      widen(vtkDataSet::SafeDownCast(snapshot.volume->GetBlock(b))->GetCellData()->GetArray("Cp"));
+      widen(vtkDataSet::SafeDownCast(snapshot.volume->GetBlock(b))->GetCellData()->GetArray(name));
   else
-    widen(snapshot.wall->GetCellData()->GetArray("Cp"));
-  scale.data = {lo, hi};
-  scale.bar = nonEmpty(scale.data);
-  auto lut = lookupTable(scale.bar, ColourMap::CoolToWarm);
-  auto colourBy = [&](auto* mapper) {
-    mapper->SetLookupTable(lut);
-    mapper->SetScalarModeToUseCellFieldData();
-    mapper->SelectColorArray("Cp");
-    mapper->SetScalarRange(scale.bar[0], scale.bar[1]);
-    mapper->ScalarVisibilityOn();
-  };
+    widen(snapshot.wall->GetCellData()->GetArray(name));
+  return {lo, hi};
+}
+
+// The cell data averaged to the points, the cell data kept: colours interpolated across a cell
+// (Gouraud) instead of one a cell, and the iso-lines of a field.
+vtkSmartPointer<vtkDataSet> withPointData(vtkDataSet* cells) {
+  vtkNew<vtkCellDataToPointData> average;
+  average->SetInputData(cells);
+  average->PassCellDataOn();
+  average->Update();
+  vtkSmartPointer<vtkDataSet> out;
+  out.TakeReference(average->GetOutput()->NewInstance());
+  out->ShallowCopy(average->GetOutput());
+  return out;
+}
+
+// The iso-line field = level of a shown dataset: on a section, in its middle plane y = const
+// (the block is one cell thick); on a 3D wall, the line on the surface. Black, over the colours.
+// Returns the number of points of the line.
+vtkIdType addIsoLine(vtkRenderer* renderer, vtkDataSet* shown, const char* name, double level,
+                     bool section) {
+  vtkSmartPointer<vtkDataSet> cut = shown;
+  double bounds[6];
+  shown->GetBounds(bounds);
   if (section) {
-    for (unsigned b = 0; b < snapshot.volume->GetNumberOfBlocks(); ++b) {
-      vtkNew<vtkDataSetMapper> mapper;
-      mapper->SetInputData(vtkDataSet::SafeDownCast(snapshot.volume->GetBlock(b)));
-      colourBy(mapper.Get());
-      vtkNew<vtkActor> actor;
-      actor->SetMapper(mapper);
-      scene.renderer->AddActor(actor);
-    }
+    vtkNew<vtkPlane> plane;
+    plane->SetOrigin(0.0, 0.5 * (bounds[2] + bounds[3]), 0.0);
+    plane->SetNormal(0.0, 1.0, 0.0);
+    vtkNew<vtkCutter> cutter;
+    cutter->SetInputData(shown);
+    cutter->SetCutFunction(plane);
+    cutter->Update();
+    cut = cutter->GetOutput();
+  }
+  vtkNew<vtkContourFilter> contour;
+  contour->SetInputData(cut);
+  contour->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name);
+  contour->SetValue(0, level);
+  contour->ComputeScalarsOff();
+  contour->Update();
+  auto lines = vtkSmartPointer<vtkPolyData>::New();
+  lines->ShallowCopy(contour->GetOutput());
+  if (lines->GetNumberOfPoints() == 0) return 0;
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputData(lines);
+  mapper->ScalarVisibilityOff();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.0, 0.0, 0.0);
+  actor->GetProperty()->SetLineWidth(3.0);
+  // A section is seen along +y (scene.hpp): the line moved from the middle plane to just in
+  // front of the face at the least y, which would hide it.
+  if (section) actor->SetPosition(0.0, -0.51 * (bounds[3] - bounds[2]), 0.0);
+  renderer->AddActor(actor);
+  return lines->GetNumberOfPoints();
+}
+
+struct FieldImage {
+  const char* array;  // "Cp", "Mach"
+  std::string title;  // the colour bar's
+  ColourMap map;
+  std::optional<std::array<double, 2>> range;  // the bar's; none: the data's
+  std::optional<double> iso_level;             // a black iso-line of the field (M = 1)
+  std::string caption_tail;                    // "; sonic line (M = 1) in black"
+};
+
+// The frame's field, point-interpolated: the flow around a section seen from its side, or a 3D
+// wall from the camera; the section's outline in black; a colour bar and the caption.
+ColourScale writeFieldImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
+                            const FieldImage& field, const std::filesystem::path& png) {
+  Scene scene(settings);
+  ColourScale scale;
+  scale.title = field.title;
+  scale.data = cellRange(snapshot, field.array, png);
+  scale.bar = field.range.value_or(nonEmpty(scale.data));
+  auto lut = lookupTable(scale.bar, field.map);
+  auto show = [&](vtkDataSet* cells) {
+    const auto shown = withPointData(cells);
+    vtkNew<vtkDataSetMapper> mapper;
+    mapper->SetInputData(shown);
+    mapper->SetLookupTable(lut);
+    mapper->SetScalarModeToUsePointFieldData();
+    mapper->SelectColorArray(field.array);
+    mapper->SetScalarRange(scale.bar[0], scale.bar[1]);
+    mapper->InterpolateScalarsBeforeMappingOn();
+    mapper->ScalarVisibilityOn();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    scene.renderer->AddActor(actor);
+    if (field.iso_level)
+      scale.iso_line_points += addIsoLine(scene.renderer, shown, field.array, *field.iso_level,
+                                          snapshot.info.section_2d);
+  };
+  const bool section = snapshot.info.section_2d;
+  if (section) {
+    for (unsigned b = 0; b < snapshot.volume->GetNumberOfBlocks(); ++b)
+      show(vtkDataSet::SafeDownCast(snapshot.volume->GetBlock(b)));
     // The section itself, in black, over the field.
     vtkNew<vtkPolyDataMapper> outline;
     outline->SetInputData(sectionLines(snapshot.wall));
@@ -131,15 +213,10 @@ ColourScale writePressureImage(const FieldSnapshot& snapshot, const ImageSetting
     actor->GetProperty()->SetLineWidth(2.0);
     scene.renderer->AddActor(actor);
   } else {
-    vtkNew<vtkPolyDataMapper> mapper;
-    mapper->SetInputData(snapshot.wall);
-    colourBy(mapper.Get());
-    vtkNew<vtkActor> actor;
-    actor->SetMapper(mapper);
-    scene.renderer->AddActor(actor);
+    show(snapshot.wall);
   }
   scene.addColourBar(lut, scale.title);
-  scene.addCaption(caption(snapshot.info));
+  scene.addCaption(caption(snapshot.info) + field.caption_tail);
   // Framed on the wall where it is (a plunging section stays in the picture).
   double bounds[6];
   snapshot.wall->GetBounds(bounds);
@@ -147,6 +224,30 @@ ColourScale writePressureImage(const FieldSnapshot& snapshot, const ImageSetting
   scene.window->Render();
   writeWindowPng(scene.window, png);
   return scale;
+}
+
+}  // namespace
+
+std::array<double, 2> cpRange(const FieldSnapshot& snapshot) {
+  return nonEmpty(cellRange(snapshot, "Cp", "the field output"));
+}
+
+bool transonic(const FieldSnapshot& snapshot) {
+  const auto mach = cellRange(snapshot, "Mach", "the field output");
+  return mach[0] < 1.0 && mach[1] > 1.0;
+}
+
+ColourScale writePressureImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
+                               const std::filesystem::path& png) {
+  return writeFieldImage(snapshot, settings,
+                         {"Cp", "Cp [-]", ColourMap::CoolToWarm, settings.cp_range, {}, ""}, png);
+}
+
+ColourScale writeMachImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
+                           const std::filesystem::path& png) {
+  return writeFieldImage(
+      snapshot, settings,
+      {"Mach", "M [-]", ColourMap::Viridis, {}, 1.0, "; sonic line (M = 1) in black"}, png);
 }
 
 void writePressureChart(const FieldSnapshot& snapshot, const std::filesystem::path& png) {

@@ -2,7 +2,10 @@
 // seconds, CL) and, where colours carry a field, a colour bar with the field's name and unit:
 //
 //   pressure     3D: the wall coloured by Cp, from the workflow's camera; 2D: the flow around
-//                the section coloured by Cp, seen from its side
+//                the section coloured by Cp, seen from its side; cool-to-warm, interpolated
+//                between the points, over the settings' fixed range if it has one
+//   mach         (drawn for a transonic frame) the same with the Mach number, in viridis, and
+//                the sonic line in black
 //   cp           2D only: Cp against x/c, upper and lower surface, the Cp axis reversed
 //   grid         3D only: the wall's grid and the symmetry plane's, at the cruise
 //   deformation  (drawn when the grid moves) the wall where it is now, its displacement from
@@ -27,10 +30,20 @@ struct ColourScale {
   std::string title;  // "Cp [-]"
   std::array<double, 2> bar{0, 0};
   std::array<double, 2> data{0, 0};
+  long long iso_line_points = 0;  // points of the black iso-line drawn (the sonic line)
 };
+
+// The Cp range of the frame's shown cells (made non-empty: scene.hpp's nonEmpty), the default
+// fixed range of a series' pressure images when taken from its first frame.
+std::array<double, 2> cpRange(const FieldSnapshot& snapshot);
+// The frame holds both subsonic and supersonic cells: it has a sonic line to draw.
+bool transonic(const FieldSnapshot& snapshot);
 
 ColourScale writePressureImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
                                const std::filesystem::path& png);
+// The Mach number in viridis with the sonic line M = 1 in black (drawn for transonic frames).
+ColourScale writeMachImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
+                           const std::filesystem::path& png);
 void writePressureChart(const FieldSnapshot& snapshot, const std::filesystem::path& png);
 ColourScale writeDeformationImage(const FieldSnapshot& snapshot, const ImageSettings& settings,
                                   const std::filesystem::path& png);

@@ -13,6 +13,8 @@
 #include <vtkPoints.h>
 #include <vtkStringArray.h>
 #include <vtkStructuredGrid.h>
+#include <vtkXMLMultiBlockDataReader.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include "aero/cfd_model.hpp"
 #include "gustwb/error.hpp"
@@ -181,6 +183,31 @@ FrameInfo frameOf(vtkDataObject* data, const std::string& source) {
   if (vtkDataArray* moving = field->GetArray("moving"); moving && moving->GetNumberOfTuples() > 0)
     info.moving = moving->GetTuple1(0) != 0.0;
   return info;
+}
+
+FieldSnapshot readSnapshot(const std::filesystem::path& fields, const std::string& wall_file) {
+  FieldSnapshot snapshot;
+  const auto wall_path = fields / wall_file;
+  vtkNew<vtkXMLPolyDataReader> wall;
+  wall->SetFileName(wall_path.c_str());
+  wall->Update();
+  if (wall->GetOutput()->GetNumberOfCells() == 0)
+    throw Error(fmt::format("{}: expected a wall surface, found none (an incomplete file?)",
+                            wall_path.string()));
+  snapshot.wall = wall->GetOutput();
+  snapshot.info = frameOf(snapshot.wall, wall_path.string());
+  const auto volume_path = fields / fmt::format("volume_{:06d}.vtm", snapshot.info.step);
+  snapshot.volume = vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  if (std::filesystem::exists(volume_path)) {
+    vtkNew<vtkXMLMultiBlockDataReader> volume;
+    volume->SetFileName(volume_path.c_str());
+    volume->Update();
+    snapshot.volume = vtkMultiBlockDataSet::SafeDownCast(volume->GetOutput());
+  }
+  if ((!snapshot.volume || snapshot.volume->GetNumberOfBlocks() == 0) && snapshot.info.section_2d)
+    throw Error(fmt::format("{}: expected the volume of step {} of a section, found none",
+                            volume_path.string(), snapshot.info.step));
+  return snapshot;
 }
 
 FieldSnapshot takeSnapshot(const CfdModel& model, const FrameInfo& info) {

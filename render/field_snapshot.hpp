@@ -42,6 +42,10 @@ struct FieldSnapshot {
 };
 
 FieldSnapshot takeSnapshot(const CfdModel& model, const FrameInfo& info);
+// A field output read back from a run's fields/ folder: the wall file wall_<step>.vtp there and
+// the volume_<step>.vtm of its step (none for a 3D frame without one; a section needs it).
+// Throws gustwb::Error naming the file when either is missing or empty.
+FieldSnapshot readSnapshot(const std::filesystem::path& fields, const std::string& wall_file);
 
 // The frame stored in a dataset's field data (by takeSnapshot); throws gustwb::Error naming
 // `source` when it has none.

@@ -5,8 +5,6 @@
 #include <fmt/format.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
-#include <vtkXMLMultiBlockDataReader.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include "aero/cfd_model.hpp"
 #include "gustwb/error.hpp"
@@ -66,6 +64,7 @@ RunRenderer::RunRenderer(const Workflow& wf, const std::filesystem::path& run_di
       resume_after_(resume_after) {
   settings_.camera = wf.output.camera;
   settings_.deformation_scale = wf.output.deformation_scale;
+  settings_.cp_range = wf.output.cp_range;
   LogOutputWindow::route(log_);
 }
 
@@ -119,8 +118,15 @@ void RunRenderer::drawImages(const FieldSnapshot& snapshot) {
   ++frames_drawn_;
   try {
     std::filesystem::create_directories(folder);
+    // One Cp range over the series (issue 21): the workflow's, or the cruise's, read back from
+    // its files when this run resumes past it.
+    if (!settings_.cp_range) settings_.cp_range = cpRange(cruiseOr(snapshot));
     writePressureImage(snapshot, settings_, folder / ("pressure_" + tag + ".png"));
     ++images_written_;
+    if (transonic(snapshot)) {
+      writeMachImage(snapshot, settings_, folder / ("mach_" + tag + ".png"));
+      ++images_written_;
+    }
     if (snapshot.info.section_2d) {
       writePressureChart(snapshot, folder / ("cp_" + tag + ".png"));
       ++images_written_;
@@ -139,6 +145,13 @@ void RunRenderer::drawImages(const FieldSnapshot& snapshot) {
     imagesFailed(e.what());
   }
   image_seconds_ += since(t0);
+}
+
+FieldSnapshot RunRenderer::cruiseOr(const FieldSnapshot& snapshot) const {
+  const auto fields = run_dir_ / "fields";
+  if (snapshot.info.step == 0 || !std::filesystem::exists(fields / "wall_000000.vtp"))
+    return snapshot;
+  return readSnapshot(fields, "wall_000000.vtp");
 }
 
 void RunRenderer::drawModes(const Workflow& wf, const StructuralModel& structure) {
@@ -211,32 +224,8 @@ void renderRunDirectory(const std::filesystem::path& run_dir, const Workflow& wf
   const std::filesystem::path fields = run_dir / "fields";
   if (images_of_fields && std::filesystem::exists(fields / "wall.pvd")) {
     const auto walls = readPvd(fields / "wall.pvd");
-    const auto volumes = std::filesystem::exists(fields / "volume.pvd")
-                             ? readPvd(fields / "volume.pvd")
-                             : std::vector<PvdEntry>{};
     for (std::size_t n = 0; n < walls.size(); ++n) {
-      FieldSnapshot snapshot;
-      const auto wall_file = fields / walls[n].file;
-      vtkNew<vtkXMLPolyDataReader> wall;
-      wall->SetFileName(wall_file.c_str());
-      wall->Update();
-      if (wall->GetOutput()->GetNumberOfCells() == 0)
-        throw Error(fmt::format("{}: expected a wall surface, found none (an incomplete file?)",
-                                wall_file.string()));
-      snapshot.wall = wall->GetOutput();
-      snapshot.info = frameOf(snapshot.wall, wall_file.string());
-      const std::string volume_name = fmt::format("volume_{:06d}.vtm", snapshot.info.step);
-      snapshot.volume = vtkSmartPointer<vtkMultiBlockDataSet>::New();
-      for (const auto& v : volumes)
-        if (v.file == volume_name) {
-          vtkNew<vtkXMLMultiBlockDataReader> volume;
-          volume->SetFileName((fields / v.file).c_str());
-          volume->Update();
-          snapshot.volume = vtkMultiBlockDataSet::SafeDownCast(volume->GetOutput());
-        }
-      if (snapshot.volume->GetNumberOfBlocks() == 0 && snapshot.info.section_2d)
-        throw Error(fmt::format("{}: expected the volume of step {} ({}), found none",
-                                (fields / "volume.pvd").string(), snapshot.info.step, volume_name));
+      const FieldSnapshot snapshot = readSnapshot(fields, walls[n].file);
       renderer.drawImages(snapshot);
     }
   }

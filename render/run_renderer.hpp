@@ -2,7 +2,8 @@
 // time-history plots, in the run directory:
 //
 //   fields/   volume_<step>.vtm (+ volume_<step>/), wall_<step>.vtp, volume.pvd, wall.pvd
-//   images/   pressure_<step>.png, cp_<step>.png (2D), deformation_<step>.png,
+//   images/   pressure_<step>.png, mach_<step>.png (transonic), cp_<step>.png (2D),
+//             deformation_<step>.png (a moving grid), grid_000000.png (3D),
 //             mode_<i>_<name>.png (each elastic mode on the geometry's wing)
 //   plots/    <quantity>.png: CL, CD, Cm, dn, z, theta, w_g, every q_i and F_i
 //
@@ -56,6 +57,9 @@ class RunRenderer {
  private:
   bool displayReady();  // starts the display on first use; false (said once) when none
   void imagesFailed(const std::string& why);
+  // The cruise's frame (step 0) from the run's files, or the snapshot itself when it is the
+  // cruise or the files have none.
+  FieldSnapshot cruiseOr(const FieldSnapshot& snapshot) const;
 
   std::string case_name_;
   std::filesystem::path run_dir_;

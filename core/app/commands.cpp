@@ -300,6 +300,7 @@ int render(const RenderOptions& options) {
     render::ImageSettings settings;
     settings.camera = options.camera.value_or(wf.output.camera);
     settings.deformation_scale = options.deformation_scale.value_or(wf.output.deformation_scale);
+    settings.cp_range = wf.output.cp_range;
     RunLog run_log;
     render::renderRunDirectory(dir, wf, settings, !options.plots_only, run_log.log);
     return kExitOk;

@@ -113,6 +113,13 @@ ParamSchema outputSchema() {
       .byDefault(1.0)
       .above(0.0)
       .doc("Magnification of the displacement in the deformation images (stated in each image)");
+  s.realList("cp_range")
+      .unit("-")
+      .size(2)
+      .optional()
+      .doc(
+          "The Cp of the pressure images' colour bar, [lowest, highest], the same in every frame "
+          "(default: the range of the first frame drawn, the cruise)");
   return s;
 }
 
@@ -547,6 +554,15 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
   wf.output.images = wf.output_params.boolean("images");
   wf.output.camera = wf.output_params.string("camera");
   wf.output.deformation_scale = wf.output_params.real("deformation_scale");
+  if (wf.output_params.has("cp_range")) {
+    const auto& cp = wf.output_params.realList("cp_range");
+    if (!(cp[0] < cp[1]))
+      wf.output_params.fail("cp_range",
+                            fmt::format("expected [lowest, highest] with lowest < highest, found "
+                                        "[{}, {}]",
+                                        cp[0], cp[1]));
+    wf.output.cp_range = std::array<double, 2>{cp[0], cp[1]};
+  }
   wf.output.progress_every_s = wf.output_params.real("progress_every_s");
   // What the run would write is bounded too, not only what it reads (issue 21): at most
   // kMaxHistoryRows rows of history.csv (about 3 GB at 15 columns) and kMaxFieldOutputs field

@@ -5,7 +5,9 @@
 // go, each with file:line:column, the key, what was expected and what was found.
 #pragma once
 
+#include <array>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,7 @@ struct OutputSettings {
   bool images = true;                // PNG images and plots (render/)
   std::string camera = "isometric";  // of 3D surface images
   double deformation_scale = 1.0;    // displacement magnification in deformation images
+  std::optional<std::array<double, 2>> cp_range;  // pressure images' Cp; none: the first frame's
 };
 
 // A sweep: the workflow run once a value of one of its keys (the gust gradient, the altitude,

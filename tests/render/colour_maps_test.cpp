@@ -8,11 +8,11 @@
 namespace gustwb::render {
 namespace {
 
-// Each tick a whole multiple of one step of 1, 2 or 5 x 10^n, inside the range, 3 to 7 of them.
+// Each tick a whole multiple of one step of 1, 2 or 5 x 10^n, inside the range, 3 to 8 of them.
 void expectRound(std::array<double, 2> range) {
   const auto ticks = roundTicks(range);
   ASSERT_GE(ticks.size(), 3u) << range[0] << " .. " << range[1];
-  ASSERT_LE(ticks.size(), 7u) << range[0] << " .. " << range[1];
+  ASSERT_LE(ticks.size(), 8u) << range[0] << " .. " << range[1];
   const double step = ticks[1] - ticks[0];
   const double decade = std::pow(10.0, std::floor(std::log10(step) + 1e-9));
   const double m = step / decade;
@@ -31,6 +31,9 @@ TEST(RoundTicks, AreMultiplesOfOneTwoOrFiveTimesAPowerOfTen) {
   expectRound({-3.0e-5, 7.0e-5});
   expectRound({950.0, 1010.0});
   expectRound({-1.0, 1.0});
+  expectRound({0.02, 1.4});  // a transonic Mach field: by 0.5 it would have two
+  expectRound({0.3, 0.52});
+  for (double hi = 0.011; hi < 100.0; hi *= 1.37) expectRound({0.01 * hi, hi});
 }
 
 TEST(RoundTicks, OfACpRangeAreTheOnesAReaderExpects) {

@@ -58,6 +58,11 @@ time: {dt: 0.385966, steps: 6, subiterations: 2}
 output: {fields_every: 3, deformation_scale: 4, progress_every_s: 1000}
 )";
 
+std::string fileBytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
 // Runs a workflow text in a scratch folder of that name with its fields written and drawn as a
 // run does, the history plotted; returns the folder.
 std::filesystem::path runRendered(const std::string& name, const char* yaml) {
@@ -240,6 +245,16 @@ TEST_F(FieldOutput, ImagesHaveTheirSizeAreNotBlankAndTheColourBarSpansTheData) {
   const double column = 0.84 * image.width + 0.025 * image.width;
   EXPECT_TRUE(nearColour(image, column, (1.0 - 0.14) * image.height, {59, 76, 192}, 6));
   EXPECT_TRUE(nearColour(image, column, (1.0 - 0.86) * image.height, {180, 4, 38}, 6));
+  // The run drew every frame over the cruise's Cp range (one scale over the series): step 6
+  // redrawn with it is the run's image, byte for byte, and its own range is another.
+  const FieldSnapshot cruise = readSnapshot(dir_ / "fields", "wall_000000.vtp");
+  EXPECT_EQ(cruise.info.step, 0);
+  ImageSettings series;
+  series.cp_range = cpRange(cruise);
+  EXPECT_NE(*series.cp_range, scale.bar);
+  writePressureImage(snapshot, series, dir_ / "pressure_cruise_range.png");
+  EXPECT_EQ(fileBytes(dir_ / "pressure_cruise_range.png"),
+            fileBytes(dir_ / "images" / "pressure_000006.png"));
   // The deformation image's bar spans |displacement| [m] (chord 1 m), not magnified.
   const ColourScale deformation =
       writeDeformationImage(snapshot, settings, dir_ / "deformation_again.png");

@@ -96,6 +96,56 @@ TEST(SurfaceImage, EveryCameraShowsTheWallWithItsColourBar) {
   EXPECT_EQ(pictures.size(), 4u);  // four cameras, four different pictures
 }
 
+// The wing with a Mach number on its wall: M = 0.6 + 0.8 s on the upper surface (sonic at half
+// chord), 0.7 on the lower; `peak` scales the upper surface's rise.
+FieldSnapshot wingWithMach(double peak) {
+  FieldSnapshot snapshot = wing();
+  vtkNew<vtkDoubleArray> mach;
+  mach->SetName("Mach");
+  const int ni = 20, nj = 12;
+  for (int side = 0; side < 2; ++side)
+    for (int j = 0; j < nj; ++j)
+      for (int i = 0; i < ni; ++i)
+        mach->InsertNextValue(side == 0 ? 0.6 + peak * (i + 0.5) / ni : 0.7);
+  snapshot.wall->GetCellData()->AddArray(mach);
+  return snapshot;
+}
+
+// A transonic wall gets its sonic line: black on the upper surface at half chord, seen from the
+// top (x = s + 0.5 y there); a subsonic one has none to draw.
+TEST(SurfaceImage, TheMachImageDrawsTheSonicLineWhereMachIsOne) {
+  const auto dir = scratchFolder("surface_image_mach");
+  const FieldSnapshot snapshot = wingWithMach(0.8);
+  EXPECT_TRUE(transonic(snapshot));
+  ImageSettings settings;
+  settings.camera = "top";
+  const ColourScale scale = writeMachImage(snapshot, settings, dir / "mach.png");
+  EXPECT_EQ(scale.title, "M [-]");
+  EXPECT_NEAR(scale.data[0], 0.62, 1e-12);  // the upper surface's first cell
+  EXPECT_NEAR(scale.data[1], 1.38, 1e-12);  // its last
+  EXPECT_GT(scale.iso_line_points, 12);     // a point at least a spanwise cell
+  const Image image = readPng(dir / "mach.png");
+  std::size_t black = 0;
+  for (const auto& p : image.rgb) black += p[0] < 40 && p[1] < 40 && p[2] < 40;
+  EXPECT_GT(black, 200u);  // the line, 3 pixels wide, across the span (the caption is smaller)
+
+  const FieldSnapshot subsonic = wingWithMach(0.3);
+  EXPECT_FALSE(transonic(subsonic));
+  EXPECT_EQ(writeMachImage(subsonic, settings, dir / "subsonic.png").iso_line_points, 0);
+}
+
+// A fixed Cp range (output.cp_range, or the cruise's) is the bar's whatever the frame's data.
+TEST(SurfaceImage, AFixedCpRangeIsTheColourBarsInEveryFrame) {
+  const auto dir = scratchFolder("surface_image_range");
+  const FieldSnapshot snapshot = wing();
+  ImageSettings settings;
+  settings.cp_range = std::array<double, 2>{-2.0, 1.5};
+  const ColourScale scale = writePressureImage(snapshot, settings, dir / "fixed.png");
+  EXPECT_EQ(scale.bar, (std::array<double, 2>{-2.0, 1.5}));
+  EXPECT_LT(scale.data[1] - scale.data[0], 1.5);  // the data's own range is narrower
+  EXPECT_EQ(cpRange(snapshot), scale.data);
+}
+
 // A block of the volume: the box x 0..1.5, y y0..y0 + 1, z -1..1, 4 cells a side.
 vtkSmartPointer<vtkStructuredGrid> boxBlock(double y0) {
   vtkNew<vtkPoints> points;
