@@ -10,6 +10,7 @@ add_library(gustwb_render SHARED
   sweep_plots.cpp
   spectra_plots.cpp
   convergence_plots.cpp
+  friction_plots.cpp
   field_snapshot.cpp
   field_series.cpp
   scene.cpp

@@ -11,6 +11,7 @@
 #include "render/convergence_plots.hpp"
 #include "render/field_images.hpp"
 #include "render/field_series.hpp"
+#include "render/friction_plots.hpp"
 #include "render/history_plots.hpp"
 #include "render/mode_images.hpp"
 #include "render/section_plots.hpp"
@@ -65,6 +66,11 @@ RunRenderer::RunRenderer(const Workflow& wf, const std::filesystem::path& run_di
   settings_.camera = wf.output.camera;
   settings_.deformation_scale = wf.output.deformation_scale;
   settings_.cp_range = wf.output.cp_range;
+  // A flat plate's skin friction is drawn against its correlations (friction_plots.hpp).
+  const ParamSet& aero = wf.aerodynamics.params;
+  if (aero.has("grid") && aero.section("grid").has("generator") &&
+      aero.section("grid").string("generator") == "flat_plate")
+    plate_reynolds_ = wf.reference.reynolds();
   LogOutputWindow::route(log_);
 }
 
@@ -193,6 +199,8 @@ void RunRenderer::drawPlots(const std::string& main_label) {
     plots_written_ += long(writeSectionPlots(run_dir_, case_name_).size());
     plots_written_ += long(writeConvergencePlots(run_dir_, case_name_).size());
     plots_written_ += long(writeSpectraPlots(run_dir_, case_name_).size());
+    if (plate_reynolds_)
+      plots_written_ += writeFrictionPlot(run_dir_, case_name_, *plate_reynolds_) ? 1 : 0;
   } catch (const Error& e) {
     imagesFailed(e.what());
   } catch (const std::exception& e) {

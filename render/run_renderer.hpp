@@ -5,7 +5,8 @@
 //   images/   pressure_<step>.png, mach_<step>.png (transonic), cp_<step>.png (2D),
 //             deformation_<step>.png (a moving grid), grid_000000.png (3D),
 //             mode_<i>_<name>.png (each elastic mode on the geometry's wing)
-//   plots/    <quantity>.png: CL, CD, Cm, dn, z, theta, w_g, every q_i and F_i
+//   plots/    <quantity>.png: CL, CD, Cm, dn, z, theta, w_g, every q_i and F_i; CL_alpha.png and
+//             Cm_alpha.png (a moving alpha); cf.png (a flat plate: friction_plots.hpp)
 //
 // Only a flow solver has fields; every run has plots. When no image can be drawn (no display
 // and no Xvfb, or the drawing fails), the run goes on, writes its VTK and CSV files, and says
@@ -68,6 +69,7 @@ class RunRenderer {
   bool images_ = true;
   std::unique_ptr<FieldSeries> series_;
   std::optional<long long> resume_after_;
+  std::optional<double> plate_reynolds_;  // Re_c of a flat-plate run: its cf plot
   std::unique_ptr<HeadlessDisplay> display_;
   bool display_tried_ = false;
   long outputs_ = 0, frames_drawn_ = 0, images_written_ = 0, plots_written_ = 0;

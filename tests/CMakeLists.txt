@@ -194,6 +194,11 @@ add_test(NAME workflow.files.rae2822_case9.plots
 set_tests_properties(workflow.files.rae2822_case9.plots PROPERTIES
   DEPENDS workflow.run.rae2822_case9
   PASS_REGULAR_EXPRESSION "eta,x/c,z/c,Cp,side\n0[.]0000,0[.]000200,0[.]000000,0[.]376100,upper")
+# A flat plate draws its skin friction against Blasius and White-Christoph (plots/cf.png).
+add_test(NAME workflow.files.flat_plate_laminar.cf
+         COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/runs/flat_plate_laminar/plots/cf.png)
+set_tests_properties(workflow.files.flat_plate_laminar.cf PROPERTIES
+  DEPENDS workflow.run.flat_plate_laminar)
 # The shipped M 0.8 case on its 50-chord grid: within 2 % (CL) and 3 % (CD) of the grid-converged
 # values of the study below (issue 20: 0.356371 and 0.022753), converged 10 orders.
 add_test(NAME workflow.files.naca0012_euler_m08.cl
@@ -240,6 +245,13 @@ set_tests_properties(workflow.files.naca0012_subcritical_drag.cd PROPERTIES
 # rising towards the steady 0.0475).
 set_tests_properties(workflow.run.naca0012_sharp_edged_gust PROPERTIES
   PASS_REGULAR_EXPRESSION "step 300/300 +t = 15[.]000 c/V[^\n]*CL = 0[.]04(38[89]|390)")
+# Its indicial reference (compare_with indicial_strip) at the last step, as the header states it.
+add_test(NAME workflow.files.naca0012_sharp_edged_gust.indicial
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_sharp_edged_gust/history_indicial_strip.csv
+                 CL 0.04615 0.04617)
+set_tests_properties(workflow.files.naca0012_sharp_edged_gust.indicial PROPERTIES
+  DEPENDS workflow.run.naca0012_sharp_edged_gust)
 # The forced pitch of AGARD CT5 (2.51 deg) is in the history's theta and alpha (it was 0 there).
 add_test(NAME workflow.files.naca0012_pitching_agard_ct5.theta
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/column_range.sh

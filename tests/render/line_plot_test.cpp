@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "render/convergence_plots.hpp"
+#include "render/friction_plots.hpp"
 #include "render/headless_display.hpp"
 #include "render/history_plots.hpp"
 #include "render/line_plot.hpp"
@@ -136,6 +137,31 @@ TEST(HistoryPlots, AMovingAngleOfAttackGetsItsLoopsAndAFixedOneNone) {
   EXPECT_FALSE(fixed.empty());
   EXPECT_FALSE(std::filesystem::exists(dir / "plots" / "CL_alpha.png"));
   EXPECT_FALSE(std::filesystem::exists(dir / "plots" / "Cm_alpha.png"));
+}
+
+// A flat plate's cf (here Blasius' own, at Re_c 1e5) is drawn against Re_x with both
+// correlations; an inviscid surface.csv (no cf_x) and a run without one get no plot.
+TEST(FrictionPlot, AFlatPlatesSkinFrictionIsDrawnAndAnInviscidRunHasNone) {
+  const auto dir = scratchFolder("friction_plot");
+  EXPECT_FALSE(writeFrictionPlot(dir, "plate", 1e5));
+  {
+    std::ofstream csv(dir / "surface.csv");
+    csv << "x [c],y [c],z [c],Cp,Mach\n0.5,0,0,0.01,0.2\n";
+  }
+  EXPECT_FALSE(writeFrictionPlot(dir, "plate", 1e5));
+  {
+    std::ofstream csv(dir / "surface.csv");
+    csv << "x [c],y [c],z [c],Cp,Mach,cf_x,cf_z\n";
+    for (int n = 0; n < 64; ++n) {
+      const double x = (n + 0.5) / 64.0;
+      csv << x << ",0,0,0," << 0.2 << "," << 0.664 / std::sqrt(1e5 * x) << ",0\n";
+    }
+  }
+  const auto png = writeFrictionPlot(dir, "plate", 1e5);
+  ASSERT_TRUE(png);
+  EXPECT_EQ(*png, dir / "plots" / "cf.png");
+  const Image image = readPng(*png);
+  EXPECT_GT(distinctColours(image, 0, 0, image.width, image.height), 10u);
 }
 
 }  // namespace
