@@ -221,6 +221,7 @@ ColourScale writeFieldImage(const FieldSnapshot& snapshot, const ImageSettings& 
   double bounds[6];
   snapshot.wall->GetBounds(bounds);
   placeCamera(scene.renderer, bounds, section, settings.camera, section ? 0.55 : 0.6);
+  if (section) addSectionAxes(scene.renderer, bounds[2] - 0.02 * (bounds[3] - bounds[2]));
   scene.window->Render();
   writeWindowPng(scene.window, png);
   return scale;

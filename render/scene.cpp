@@ -4,8 +4,12 @@
 #include <cmath>
 
 #include <vtkCamera.h>
+#include <vtkCoordinate.h>
+#include <vtkCubeAxesActor.h>
 #include <vtkDoubleArray.h>
+#include <vtkProperty.h>
 #include <vtkProperty2D.h>
+#include <vtkRenderWindow.h>
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
@@ -58,6 +62,40 @@ void Scene::addColourBar(vtkLookupTable* lut, const std::string& title) {
   bar->SetWidth(0.1);
   bar->SetHeight(0.76);
   renderer->AddActor2D(bar);
+}
+
+void addSectionAxes(vtkRenderer* renderer, double front_y) {
+  const int* size = renderer->GetRenderWindow()->GetSize();
+  // The world point at a pixel (display coordinates: origin at the bottom left).
+  auto world = [&](double column, double row) {
+    vtkNew<vtkCoordinate> at;
+    at->SetCoordinateSystemToDisplay();
+    at->SetValue(column, row, 0.0);
+    const double* w = at->GetComputedWorldValue(renderer);
+    return std::array<double, 3>{w[0], w[1], w[2]};
+  };
+  // Inside the margins that hold the labels, left of the colour bar (at 0.84 of the width).
+  const auto low = world(0.09 * size[0], 0.1 * size[1]);
+  const auto high = world(0.8 * size[0], 0.88 * size[1]);
+  vtkNew<vtkCubeAxesActor> axes;
+  axes->SetBounds(low[0], high[0], front_y, front_y, low[2], high[2]);
+  axes->SetCamera(renderer->GetActiveCamera());
+  axes->SetFlyModeToStaticTriad();  // x along the foot, z up the left, where the bounds start
+  axes->SetYAxisVisibility(false);
+  axes->SetXTitle("x/c");
+  axes->SetZTitle("z/c");
+  axes->SetXAxisMinorTickVisibility(false);
+  axes->SetZAxisMinorTickVisibility(false);
+  axes->SetUse2DMode(1);  // screen text of the properties' font size, not text scaled in 3D
+  for (int k : {0, 2}) {
+    axes->GetTitleTextProperty(k)->SetColor(0.0, 0.0, 0.0);
+    axes->GetLabelTextProperty(k)->SetColor(0.0, 0.0, 0.0);
+    axes->GetTitleTextProperty(k)->SetFontSize(18);
+    axes->GetLabelTextProperty(k)->SetFontSize(16);
+  }
+  axes->GetXAxesLinesProperty()->SetColor(0.0, 0.0, 0.0);
+  axes->GetZAxesLinesProperty()->SetColor(0.0, 0.0, 0.0);
+  renderer->AddActor(axes);
 }
 
 void unionBounds(vtkDataSet* a, vtkDataSet* b, double bounds[6]) {

@@ -43,4 +43,9 @@ void unionBounds(vtkDataSet* a, vtkDataSet* b, double bounds[6]);
 void placeCamera(vtkRenderer* renderer, const double bounds[6], bool section_2d,
                  const std::string& preset, double zoom_chords);
 
+// A section's axes, x/c along the foot of the picture and z/c up its left side, in chords,
+// over the part of the view left of the colour bar; after placeCamera (they take the view's
+// extent from the camera). front_y: the y [c] of the section's face nearest the camera.
+void addSectionAxes(vtkRenderer* renderer, double front_y);
+
 }  // namespace gustwb::render

@@ -245,6 +245,15 @@ TEST_F(FieldOutput, ImagesHaveTheirSizeAreNotBlankAndTheColourBarSpansTheData) {
   const double column = 0.84 * image.width + 0.025 * image.width;
   EXPECT_TRUE(nearColour(image, column, (1.0 - 0.14) * image.height, {59, 76, 192}, 6));
   EXPECT_TRUE(nearColour(image, column, (1.0 - 0.86) * image.height, {180, 4, 38}, 6));
+  // The section's axes: the x/c labels in black along the foot, under the field (the band below
+  // the axis line at 0.9 of the height, left of the bar), where the field alone has no black.
+  std::size_t dark = 0;
+  for (int r = int(0.91 * image.height); r < image.height; ++r)
+    for (int c = int(0.1 * image.width); c < int(0.8 * image.width); ++c) {
+      const auto px = image.at(c, r);
+      dark += px[0] < 60 && px[1] < 60 && px[2] < 60;
+    }
+  EXPECT_GT(dark, 100u);
   // The run drew every frame over the cruise's Cp range (one scale over the series): step 6
   // redrawn with it is the run's image, byte for byte, and its own range is another.
   const FieldSnapshot cruise = readSnapshot(dir_ / "fields", "wall_000000.vtp");
