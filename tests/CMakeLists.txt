@@ -199,6 +199,16 @@ add_test(NAME workflow.files.flat_plate_laminar.cf
          COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/runs/flat_plate_laminar/plots/cf.png)
 set_tests_properties(workflow.files.flat_plate_laminar.cf PROPERTIES
   DEPENDS workflow.run.flat_plate_laminar)
+# The RAE 2822's loads as its header and the README state them (measured: CL 0.79407, CD 0.016269
+# after the 10-order drop, 4734 iterations): CL to +-0.0005 and CD to +-0.5 count.
+add_test(NAME workflow.files.rae2822_case9.cl
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/rae2822_case9/convergence.csv CL 0.7936 0.7946)
+add_test(NAME workflow.files.rae2822_case9.cd
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/rae2822_case9/convergence.csv CD 0.01622 0.01632)
+set_tests_properties(workflow.files.rae2822_case9.cl workflow.files.rae2822_case9.cd PROPERTIES
+  DEPENDS workflow.run.rae2822_case9)
 # The shipped M 0.8 case on its 50-chord grid: within 2 % (CL) and 3 % (CD) of the grid-converged
 # values of the study below (issue 20: 0.356371 and 0.022753), converged 10 orders.
 add_test(NAME workflow.files.naca0012_euler_m08.cl

@@ -6,7 +6,7 @@
 # loads compare with the grid-converged ones of their study (J. Aircraft 47(4), 2010; Table 11 as
 # quoted by public verification suites): 10 orders in 586 cycles, CL 0.3555, CD 0.02335,
 # Cm -0.0391, against gustwb's own grid-converged 0.3564 and 0.02275 (docs/naca0012_grid_study.md:
-# 0.2 % and 2.6 % off) and the published 0.3516-0.3562, 0.02268-0.02269, -0.0378 to -0.0388
+# 0.25 % and 2.6 % off) and the published 0.3516-0.3562, 0.02268-0.02269, -0.0378 to -0.0388
 # (CFL3D and FLO82 with the correction). Before issue 20 (closed trailing edge, no vortex, grid
 # lines ending evenly by index) this case gave CL 0.3301, CD 0.02520 in 1297 cycles on a grid of
 # as many cells. The aerofoil is held fixed
