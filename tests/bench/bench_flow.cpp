@@ -123,6 +123,25 @@ void BM_WingIteration3D(benchmark::State& state) {
 }
 BENCHMARK(BM_WingIteration3D)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
+// The residual alone (MUSCL + flux, every direction) of the same wing grids, per cell: the part of
+// a 3D iteration whose rows across the contiguous direction lie a grid plane apart.
+void BM_WingResidual3D(benchmark::State& state) {
+  auto solver = onerM6(int(state.range(0)));
+  InviscidResidual residual(test::fluxScheme("hllew"), GasModel{1.4}, Reconstruction{});
+  for (auto _ : state) residual.compute(solver->blocks()[0]);
+  state.SetItemsProcessed(state.iterations() * std::int64_t(solver->cells()));
+}
+BENCHMARK(BM_WingResidual3D)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The LU-SGS sweep pair alone on the wing grids, per cell.
+void BM_WingSweepPair3D(benchmark::State& state) {
+  auto solver = onerM6(int(state.range(0)));
+  LuSgs lusgs(1.4);
+  for (auto _ : state) lusgs.solve(solver->blocks()[0], 50.0, 1.0);
+  state.SetItemsProcessed(state.iterations() * std::int64_t(solver->cells()));
+}
+BENCHMARK(BM_WingSweepPair3D)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
 void BM_MultigridCycle(benchmark::State& state) {
   auto solver = naca0012();
   Multigrid mg(*solver, 4, 0.7);
