@@ -7,6 +7,20 @@
 
 namespace gustwb::flow {
 
+namespace {
+
+// Asks for the cache lines of m doubles from p (a software prefetch: no effect on the results).
+inline void prefetchRow(const double* p, long m, bool for_writing) {
+  for (long i = 0; i < m; i += 8) {
+    if (for_writing)
+      __builtin_prefetch(p + i, 1, 3);
+    else
+      __builtin_prefetch(p + i, 0, 3);
+  }
+}
+
+}  // namespace
+
 InviscidResidual::InviscidResidual(const FluxScheme& flux, GasModel gas,
                                    Reconstruction reconstruction)
     : flux_(flux), gas_(gas), reconstruction_(reconstruction) {}
@@ -162,6 +176,8 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAcrossRows(
   resize(std::size_t(kRowBatch));
   const mesh::FaceVectors& S = b.metrics.faces[d];
   const long s = b.stride[d];
+  const std::size_t face_stride = d == 0 ? 1 : d == 1 ? S.count[0] : S.count[0] * S.count[1];
+  const bool far_rows = s * long(sizeof(double)) > 4096;
   const bool moving = !b.grid_flux[d].empty();
   if (!moving) std::fill_n(vn_grid_.begin(), kRowBatch, 0.0);
   const Reconstruction& r = reconstruction_;
@@ -179,8 +195,21 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAcrossRows(
 #pragma GCC ivdep
         for (long i = 0; i < m; ++i) next_left[i] = faceValues(q[i - s], q[i], q[i + s], r).upper;
       }
+      const std::size_t face_row0 =
+          S.index(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
       for (long f = 0; f <= n; ++f) {
         const long row = row0 + f * s;  // cell row f, above face row f (the halo row n at the top)
+        // What the next step reads first: cell row f + 2 (its reconstruction's new row), face
+        // row f + 1 and the residual row f. Across j-k planes these lie a plane apart, beyond the
+        // stride the hardware prefetcher follows (rows nearer than a page it finds itself).
+        if (far_rows && f + 2 <= n + 1)
+          for (int v = 0; v < kVars; ++v) prefetchRow(b.W.v[v].data() + row + 2 * s, m, false);
+        if (far_rows && f < n) {
+          const std::size_t next = face_row0 + std::size_t(f + 1) * face_stride;
+          for (const auto& component : u) prefetchRow(component.data() + next, m, false);
+          prefetchRow(S.area.data() + next, m, false);
+          for (int v = 0; v < kVars; ++v) prefetchRow(b.R.v[v].data() + row, m, true);
+        }
         for (int v = 0; v < kVars; ++v) {
           std::swap(states_[v], next_left_[v]);
           const double* q = b.W.v[v].data() + row;
