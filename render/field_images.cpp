@@ -11,6 +11,7 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellDataToPointData.h>
+#include <vtkCleanPolyData.h>
 #include <vtkContourFilter.h>
 #include <vtkCutter.h>
 #include <vtkDataSetMapper.h>
@@ -110,10 +111,24 @@ std::array<double, 2> cellRange(const FieldSnapshot& snapshot, const char* name,
 }
 
 // The cell data averaged to the points, the cell data kept: colours interpolated across a cell
-// (Gouraud) instead of one a cell, and the iso-lines of a field.
+// (Gouraud) instead of one a cell, and the iso-lines of a field. A wall's quads each have their
+// own four points (field_snapshot.hpp): its coincident points are merged first, or every quad
+// would average to its own value and no iso-line would cross one.
 vtkSmartPointer<vtkDataSet> withPointData(vtkDataSet* cells) {
+  vtkSmartPointer<vtkDataSet> shared = cells;
+  if (auto* surface = vtkPolyData::SafeDownCast(cells)) {
+    vtkNew<vtkCleanPolyData> merge;
+    merge->SetInputData(surface);
+    merge->PointMergingOn();
+    merge->SetTolerance(0.0);  // the same points only
+    merge->ConvertPolysToLinesOff();
+    merge->ConvertLinesToPointsOff();
+    merge->ConvertStripsToPolysOff();
+    merge->Update();
+    shared = merge->GetOutput();
+  }
   vtkNew<vtkCellDataToPointData> average;
-  average->SetInputData(cells);
+  average->SetInputData(shared);
   average->PassCellDataOn();
   average->Update();
   vtkSmartPointer<vtkDataSet> out;

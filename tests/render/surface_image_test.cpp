@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkCell.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -111,6 +112,33 @@ FieldSnapshot wingWithMach(double peak) {
   return snapshot;
 }
 
+// The wall with each quad's four points its own, as field_snapshot.cpp writes a run's wall.
+FieldSnapshot ownPointsPerQuad(const FieldSnapshot& shared) {
+  FieldSnapshot out = shared;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> quads;
+  vtkNew<vtkDoubleArray> displacement;
+  displacement->SetName("displacement");
+  displacement->SetNumberOfComponents(3);
+  vtkDataArray* d = shared.wall->GetPointData()->GetArray("displacement");
+  for (vtkIdType c = 0; c < shared.wall->GetNumberOfCells(); ++c) {
+    vtkCell* cell = shared.wall->GetCell(c);
+    vtkIdType ids[4];
+    for (int q = 0; q < 4; ++q) {
+      const vtkIdType p = cell->GetPointId(q);
+      ids[q] = points->InsertNextPoint(shared.wall->GetPoint(p));
+      displacement->InsertNextTuple(d->GetTuple(p));
+    }
+    quads->InsertNextCell(4, ids);
+  }
+  out.wall = vtkSmartPointer<vtkPolyData>::New();
+  out.wall->SetPoints(points);
+  out.wall->SetPolys(quads);
+  out.wall->GetCellData()->ShallowCopy(shared.wall->GetCellData());
+  out.wall->GetPointData()->AddArray(displacement);
+  return out;
+}
+
 // A transonic wall gets its sonic line: black on the upper surface at half chord, seen from the
 // top (x = s + 0.5 y there); a subsonic one has none to draw.
 TEST(SurfaceImage, TheMachImageDrawsTheSonicLineWhereMachIsOne) {
@@ -128,6 +156,11 @@ TEST(SurfaceImage, TheMachImageDrawsTheSonicLineWhereMachIsOne) {
   std::size_t black = 0;
   for (const auto& p : image.rgb) black += p[0] < 40 && p[1] < 40 && p[2] < 40;
   EXPECT_GT(black, 200u);  // the line, 3 pixels wide, across the span (the caption is smaller)
+
+  // The same wall as a run writes it, each quad with its own four points: the line all the same.
+  const FieldSnapshot unshared = ownPointsPerQuad(snapshot);
+  ASSERT_EQ(unshared.wall->GetNumberOfPoints(), 4 * snapshot.wall->GetNumberOfCells());
+  EXPECT_GT(writeMachImage(unshared, settings, dir / "mach_unshared.png").iso_line_points, 12);
 
   const FieldSnapshot subsonic = wingWithMach(0.3);
   EXPECT_FALSE(transonic(subsonic));
