@@ -97,13 +97,14 @@ std::vector<std::filesystem::path> writeHistoryPlots(const std::vector<HistoryRu
   std::vector<std::filesystem::path> written;
   if (tables.empty()) return written;
   std::filesystem::create_directories(folder);
+  const double per_second = convectivePerSecond(tables.front());  // the top axis's scale
   for (const std::string& column : tables.front().columns()) {
     if (column == "step" || column == kTimeConvective || column == kTime || column == "z [c]")
       continue;
     LinePlot plot;
     plot.title = fmt::format("{}: {}", case_name, symbol(column));
     plot.x_label = kTime;
-    if (const double per_second = convectivePerSecond(tables.front()); per_second > 0.0) {
+    if (per_second > 0.0) {
       plot.x2_label = kTimeConvective;
       plot.x2_per_x = per_second;
     }

@@ -176,7 +176,6 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAcrossRows(
   resize(std::size_t(kRowBatch));
   const mesh::FaceVectors& S = b.metrics.faces[d];
   const long s = b.stride[d];
-  const std::size_t face_stride = d == 0 ? 1 : d == 1 ? S.count[0] : S.count[0] * S.count[1];
   const bool far_rows = s * long(sizeof(double)) > 4096;
   const bool moving = !b.grid_flux[d].empty();
   if (!moving) std::fill_n(vn_grid_.begin(), kRowBatch, 0.0);
@@ -195,8 +194,6 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAcrossRows(
 #pragma GCC ivdep
         for (long i = 0; i < m; ++i) next_left[i] = faceValues(q[i - s], q[i], q[i + s], r).upper;
       }
-      const std::size_t face_row0 =
-          S.index(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
       for (long f = 0; f <= n; ++f) {
         const long row = row0 + f * s;  // cell row f, above face row f (the halo row n at the top)
         // What the next step reads first: cell row f + 2 (its reconstruction's new row), face
@@ -205,7 +202,10 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAcrossRows(
         if (far_rows && f + 2 <= n + 1)
           for (int v = 0; v < kVars; ++v) prefetchRow(b.W.v[v].data() + row + 2 * s, m, false);
         if (far_rows && f < n) {
-          const std::size_t next = face_row0 + std::size_t(f + 1) * face_stride;
+          std::array<std::size_t, 3> at{std::size_t(ijk[0]), std::size_t(ijk[1]),
+                                        std::size_t(ijk[2])};
+          at[std::size_t(d)] = std::size_t(f + 1);
+          const std::size_t next = S.index(at[0], at[1], at[2]);
           for (const auto& component : u) prefetchRow(component.data() + next, m, false);
           prefetchRow(S.area.data() + next, m, false);
           for (int v = 0; v < kVars; ++v) prefetchRow(b.R.v[v].data() + row, m, true);

@@ -56,21 +56,19 @@ TEST(LookupTable, HasThePublishedColoursAtItsEnds) {
   EXPECT_DOUBLE_EQ(cool->GetRange()[0], -2.0);
   EXPECT_DOUBLE_EQ(cool->GetRange()[1], 1.0);
   ASSERT_EQ(cool->GetNumberOfTableValues(), 256);
-  double rgba[4];
-  cool->GetTableValue(0, rgba);
-  EXPECT_NEAR(rgba[0], 0.231373, byte);
-  EXPECT_NEAR(rgba[2], 0.752941, byte);
-  cool->GetTableValue(255, rgba);
-  EXPECT_NEAR(rgba[0], 0.705882, byte);
-  EXPECT_NEAR(rgba[1], 0.0156863, byte);
-
+  // Entry k's red, green and blue against the published ones.
+  auto expectEntry = [&](vtkLookupTable* lut, int k, std::array<double, 3> published) {
+    double rgba[4];
+    lut->GetTableValue(k, rgba);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(rgba[c], published[std::size_t(c)], byte) << "entry " << k << " channel " << c;
+  };
+  expectEntry(cool, 0, {0.231373, 0.298039, 0.752941});
+  expectEntry(cool, 255, {0.705882, 0.0156863, 0.14902});
   auto viridis = lookupTable({0.0, 1.0}, ColourMap::Viridis);
-  viridis->GetTableValue(0, rgba);
-  EXPECT_NEAR(rgba[0], 0.267004, byte);
-  EXPECT_NEAR(rgba[2], 0.329415, byte);
-  viridis->GetTableValue(255, rgba);
-  EXPECT_NEAR(rgba[0], 0.993248, byte);
-  EXPECT_NEAR(rgba[1], 0.906157, byte);
+  expectEntry(viridis, 0, {0.267004, 0.004874, 0.329415});
+  expectEntry(viridis, 255, {0.993248, 0.906157, 0.143936});
+  double rgba[4];
   // Viridis grows in lightness (Rec. 709 luma as its proxy) from end to end.
   double previous = -1.0;
   for (int k = 0; k < 256; k += 15) {

@@ -58,11 +58,6 @@ time: {dt: 0.385966, steps: 6, subiterations: 2}
 output: {fields_every: 3, deformation_scale: 4, progress_every_s: 1000}
 )";
 
-std::string fileBytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 // Runs a workflow text in a scratch folder of that name with its fields written and drawn as a
 // run does, the history plotted; returns the folder.
 std::filesystem::path runRendered(const std::string& name, const char* yaml) {
@@ -298,10 +293,7 @@ TEST_F(FieldOutput, RenderFromTheFilesRemakesTheSameImages) {
   for (const auto& entry : std::filesystem::directory_iterator(made)) {
     const auto again = dir_ / "images" / entry.path().filename();
     ASSERT_TRUE(std::filesystem::exists(again)) << again;
-    std::ifstream a(entry.path(), std::ios::binary), b(again, std::ios::binary);
-    const std::string bytes_a((std::istreambuf_iterator<char>(a)), {}),
-        bytes_b((std::istreambuf_iterator<char>(b)), {});
-    EXPECT_EQ(bytes_a, bytes_b) << entry.path().filename();
+    EXPECT_EQ(fileBytes(entry.path()), fileBytes(again)) << entry.path().filename();
     ++compared;
   }
   EXPECT_EQ(compared, 9u);  // 3 outputs x (pressure, cp, deformation)

@@ -1,4 +1,5 @@
 #include "render_test_support.hpp"
+#include <fstream>
 
 #include <cstdlib>
 #include <memory>
@@ -62,6 +63,11 @@ std::size_t distinctColours(const Image& image, int c0, int r0, int c1, int r1) 
   for (int r = std::max(0, r0); r < std::min(image.height, r1); ++r)
     for (int c = std::max(0, c0); c < std::min(image.width, c1); ++c) seen.insert(image.at(c, r));
   return seen.size();
+}
+
+std::string fileBytes(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 std::filesystem::path scratchFolder(const std::string& name) {

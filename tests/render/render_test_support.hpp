@@ -22,6 +22,8 @@ bool nearColour(const Image& image, double column, double row, std::array<unsign
                 int radius);
 // The number of distinct colours inside a rectangle of the image.
 std::size_t distinctColours(const Image& image, int c0, int r0, int c1, int r1);
+// A file's bytes (a PNG compared byte for byte).
+std::string fileBytes(const std::filesystem::path& file);
 // An empty folder for a test's files.
 std::filesystem::path scratchFolder(const std::string& name);
 

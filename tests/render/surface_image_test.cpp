@@ -60,11 +60,6 @@ FieldSnapshot wing() {
   return snapshot;
 }
 
-std::string bytes(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 TEST(SurfaceImage, EveryCameraShowsTheWallWithItsColourBar) {
   const auto dir = scratchFolder("surface_image");
   const FieldSnapshot snapshot = wing();
@@ -86,7 +81,7 @@ TEST(SurfaceImage, EveryCameraShowsTheWallWithItsColourBar) {
     // at least 15 distinct colours left of the bar wherever the camera stands (a surface seen
     // edge-on loses a few to shading and overlap).
     EXPECT_GE(distinctColours(image, 0, 60, int(0.8 * image.width), image.height), 15u) << camera;
-    pictures.insert(bytes(pressure));
+    pictures.insert(fileBytes(pressure));
 
     const auto deformation = dir / (std::string("deformation_") + camera + ".png");
     const ColourScale d = writeDeformationImage(snapshot, settings, deformation);
