@@ -47,6 +47,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# Threads over a rank's blocks (core/parallel/block_threads.hpp): GCC's libgomp.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 # Debian's VTK targets name MPI::MPI_C (VTK::mpi) whichever modules are asked for.
 find_package(MPI COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS

@@ -57,6 +57,7 @@ add_executable(unit_tests
   unit/checkpoint_test.cpp
   unit/flow_guard_test.cpp
   unit/lusgs_lines_test.cpp
+  unit/block_threads_test.cpp
   ${PROJECT_SOURCE_DIR}/plugins/structure/modal/mode_file.cpp
   ${PROJECT_SOURCE_DIR}/plugins/structure/modal/nastran_modes.cpp
   ${PROJECT_SOURCE_DIR}/plugins/structure/shared/surface_spline.cpp)
@@ -523,6 +524,17 @@ add_test(NAME restart.stop_and_resume
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/stop_and_resume)
 set_tests_properties(restart.stop_and_resume PROPERTIES
   PASS_REGULAR_EXPRESSION "history.csv, subiterations.csv and the field series identical")
+# Threads over blocks (issue 18): the 3D coupled runs split into 8 blocks give the same bytes at
+# 1, 2 and 3 threads (history, checkpoint, cruise, fields), and resumed at 2 threads from 1.
+foreach(wf IN ITEMS wing_gust_3d wing_gust_3d_flexible)
+  add_test(NAME parallel.threads_same_bits.${wf}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/threads_same_bits.sh $<TARGET_FILE:gustwb>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/coupled/${wf}.yaml
+                   ${CMAKE_CURRENT_BINARY_DIR}/runs/threads_same_bits_${wf}
+                   --set aerodynamics.grid.max_block_cells=4000)
+  set_tests_properties(parallel.threads_same_bits.${wf} PROPERTIES
+    PASS_REGULAR_EXPRESSION "the same bytes at 1, 2 and 3 threads, and resumed at 2 from 1")
+endforeach()
 add_test(NAME cli.plugins_lists_every_plugin COMMAND gustwb plugins)
 set_tests_properties(cli.plugins_lists_every_plugin PROPERTIES
   PASS_REGULAR_EXPRESSION "flux \\(3\\):.*hlle.*hllew.*roe.*gust \\(7\\):.*cs25_discrete.*gust_file.*harmonic.*indicial_step.*one_minus_cosine.*sharp_edged.*von_karman.*structure \\(4\\):.*modal.*plate.*rigid_plunge.*rigid_plunge_pitch")

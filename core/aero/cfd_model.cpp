@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "flow/span_loads.hpp"
 #include "io/flow_solution.hpp"
@@ -408,6 +409,7 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   steady_.multigrid_start = p.integer("multigrid_start");
   steady_.freeze_eddy_viscosity = p.integer("freeze_eddy_viscosity");
   solver_->setImplicitLines(p.string("implicit_lines") == "wall_normal");
+  solver_->setThreads(context.threads);
   pseudo_cfl_ = p.real("subiteration_cfl");
   frozen_flow_ = p.boolean("frozen_flow");
   if (p.has("initial_solution")) {
@@ -505,6 +507,32 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   context_.log->info("flow solver: {} blocks, {} cells, {} interface cells, flux {}",
                      solver_->blocks().size(), solver_->cells(),
                      solver_->boundaries().interfaceCells(), p.plugin("flux").plugin);
+  logThreads();
+}
+
+void CfdModel::logThreads() const {
+  const parallel::BlockThreads& t = solver_->threads();
+  if (t.threads() <= 1) return;
+  // Each thread's share of the cells: the slowest sets the pace.
+  std::vector<std::string> shares;
+  std::size_t most = 0;
+  for (const auto& blocks : t.blocksOfSlot()) {
+    std::size_t cells = 0;
+    for (std::size_t bi : blocks) {
+      const auto& b = solver_->blocks()[bi];
+      cells += std::size_t(b.cells[0] * b.cells[1] * b.cells[2]);
+    }
+    most = std::max(most, cells);
+    shares.push_back(fmt::format("{} blocks {} cells", blocks.size(), cells));
+  }
+  context_.log->info("threads: {} ({}); the busiest has {:.1f} % of the cells, the balance {:.3f}",
+                     t.threads(), fmt::join(shares, ", "),
+                     100.0 * double(most) / double(solver_->cells()),
+                     double(solver_->cells()) / (double(most) * t.threads()));
+  if (solver_->blocks().size() < std::size_t(t.threads()))
+    context_.log->warn(
+        "threads: {} threads for {} blocks leave {} idle: split the grid (grid.max_block_cells)",
+        t.threads(), solver_->blocks().size(), std::size_t(t.threads()) - solver_->blocks().size());
 }
 
 CfdModel::~CfdModel() = default;

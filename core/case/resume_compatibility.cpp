@@ -17,8 +17,12 @@ namespace gustwb {
 
 namespace {
 
+// What a run may be resumed with changed: the steps still to come, the output, and how the work
+// is spread over threads (which never changes the bits).
 bool mayChange(const std::string& path) {
-  return path == "time.steps" || path == "output" || path.rfind("output.", 0) == 0;
+  for (const char* section : {"output", "parallel"})
+    if (path == section || path.rfind(std::string(section) + ".", 0) == 0) return true;
+  return path == "time.steps";
 }
 
 void flatten(const io::YamlNode& node, const std::string& path,
@@ -92,7 +96,7 @@ std::string checkResumable(const std::filesystem::path& dir, const std::string& 
   if (!differ.empty())
     throw Error(fmt::format(
         "--resume {}: the workflow differs from the {}'s ({}) in {} that shaped what was "
-        "computed: {}; a resume may change only time.steps and the output section",
+        "computed: {}; a resume may change only time.steps and the output and parallel sections",
         dir.string(), what, file.string(),
         differ.size() == 1 ? "a key" : std::to_string(differ.size()) + " keys",
         fmt::join(differ, "; ")));

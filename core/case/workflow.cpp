@@ -164,11 +164,20 @@ ParamSchema sweepSchema() {
   return s;
 }
 
+ParamSchema parallelSchema() {
+  ParamSchema s;
+  s.integer("threads").unit("-").byDefault(1).atLeast(1).atMost(256).doc(
+      "Threads over the flow solver's blocks (each block on one thread, balanced by cells; "
+      "split the grid with grid.max_block_cells to have blocks to spread): the results are "
+      "the same bits at any count");
+  return s;
+}
+
 namespace {
 
 const std::vector<std::string> kTopKeys = {"case",         "reference", "geometry", "aerodynamics",
                                            "compare_with", "structure", "gust",     "time",
-                                           "output",       "plugins",   "sweep"};
+                                           "output",       "plugins",   "sweep",    "parallel"};
 
 // The plugin a section names (node: the section, or nullptr when absent from parent).
 PluginSelection selectPluginAt(const io::YamlNode* node, const io::YamlNode& parent,
@@ -482,6 +491,7 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
   wf.geometry = readGeometry(root.find("geometry"), base_dir, diagnostics);
   wf.time_params = section("time", timeSchema());
   wf.output_params = section("output", outputSchema());
+  wf.parallel_params = section("parallel", parallelSchema());
   if (const io::YamlNode* sweep_node = root.find("sweep")) {
     wf.sweep_params =
         validateSection(sweepSchema(), sweep_node, SectionRef{"sweep", "", sweep_node->where},
@@ -541,6 +551,7 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
   wf.reference = isa::flightCondition(
       r.real("mach"), r.real("altitude_m"), r.real("alpha_deg") * std::numbers::pi / 180.0,
       r.real("chord_m"), r.real("area_m2"), Eigen::Vector3d(mp[0], mp[1], mp[2]));
+  wf.threads = int(wf.parallel_params.integer("threads"));
   wf.time.dt = wf.time_params.real("dt");
   wf.time.steps = wf.time_params.integer("steps");
   wf.time.subiterations = wf.time_params.integer("subiterations");
@@ -674,6 +685,7 @@ std::string resolvedYaml(const Workflow& wf) {
                      wf.time.dt * r.timeScale(), wf.time.dt * double(wf.time.steps),
                      wf.time.dt * double(wf.time.steps) * r.timeScale());
   writeSection(out, "output", outputSchema(), wf.output_params);
+  writeSection(out, "parallel", parallelSchema(), wf.parallel_params);
   if (wf.sweep.present) {
     writeSection(out, "sweep", sweepSchema(), wf.sweep_params);
     if (!wf.sweep.also.empty()) {

@@ -92,12 +92,15 @@ struct Workflow {
   std::vector<std::filesystem::path> plugin_paths;
   SweepSettings sweep;
   ParamSet sweep_params;
+  int threads = 1;  // parallel.threads
+  ParamSet parallel_params;
 };
 
 ParamSchema referenceSchema();
 ParamSchema timeSchema();
 ParamSchema outputSchema();
 ParamSchema sweepSchema();
+ParamSchema parallelSchema();
 
 // Loads the plugins the workflow can see (its plugins.paths, then the default search path)
 // into registry, then validates the whole file. Throws gustwb::Error with every diagnostic.

@@ -42,7 +42,7 @@ class NoGust final : public GustProfile {
 PluginContext contextFor(const PluginRegistry& registry, PluginKind kind, const std::string& name,
                          const ReferenceCondition& reference, const AircraftGeometry* geometry,
                          const std::shared_ptr<spdlog::logger>& log,
-                         const std::filesystem::path& output_dir) {
+                         const std::filesystem::path& output_dir, int threads) {
   auto child =
       std::make_shared<spdlog::logger>("gustwb." + std::string(toString(kind)) + "." + name,
                                        log->sinks().begin(), log->sinks().end());
@@ -52,12 +52,13 @@ PluginContext contextFor(const PluginRegistry& registry, PluginKind kind, const 
   context.geometry = geometry;
   context.log = child;
   context.output_dir = output_dir;
-  context.create = [&registry, &reference, geometry, log, output_dir](PluginKind k,
-                                                                      const NestedParams& chosen) {
+  context.threads = threads;
+  context.create = [&registry, &reference, geometry, log, output_dir, threads](
+                       PluginKind k, const NestedParams& chosen) {
     const PluginEntry& entry = registry.find(k, chosen.plugin);
     return registry.createObject(
         entry, chosen.params,
-        contextFor(registry, k, chosen.plugin, reference, geometry, log, output_dir));
+        contextFor(registry, k, chosen.plugin, reference, geometry, log, output_dir, threads));
   };
   return context;
 }
@@ -67,11 +68,11 @@ std::unique_ptr<Interface> make(const PluginRegistry& registry, const PluginSele
                                 const ReferenceCondition& reference,
                                 const AircraftGeometry* geometry,
                                 const std::shared_ptr<spdlog::logger>& log,
-                                const std::filesystem::path& output_dir) {
+                                const std::filesystem::path& output_dir, int threads) {
   const PluginEntry& entry = *selection.entry;
   return registry.create<Interface>(
       entry, selection.params,
-      contextFor(registry, entry.kind, entry.name, reference, geometry, log, output_dir));
+      contextFor(registry, entry.kind, entry.name, reference, geometry, log, output_dir, threads));
 }
 
 // "42 s", "3 min 05 s", "2 h 07 min".
@@ -90,21 +91,22 @@ CaseModels buildModels(const Workflow& wf, const PluginRegistry& registry,
   CaseModels models;
   const AircraftGeometry* geometry = wf.geometry.present ? &wf.geometry.geometry : nullptr;
   if (wf.gust.entry) {
-    models.gust = make<GustProfile>(registry, wf.gust, wf.reference, geometry, log, output_dir);
+    models.gust =
+        make<GustProfile>(registry, wf.gust, wf.reference, geometry, log, output_dir, wf.threads);
     checkGustInTime(models.gust->extent(), wf.gust.entry->name, wf, log);
   } else
     models.gust = std::make_unique<NoGust>();
   if (wf.structure.entry)
-    models.structure =
-        make<StructuralModel>(registry, wf.structure, wf.reference, geometry, log, output_dir);
+    models.structure = make<StructuralModel>(registry, wf.structure, wf.reference, geometry, log,
+                                             output_dir, wf.threads);
   else
     models.structure = std::make_unique<FixedStructure>();
-  models.aerodynamics =
-      make<AerodynamicModel>(registry, wf.aerodynamics, wf.reference, geometry, log, output_dir);
+  models.aerodynamics = make<AerodynamicModel>(registry, wf.aerodynamics, wf.reference, geometry,
+                                               log, output_dir, wf.threads);
   for (const PluginSelection& c : wf.comparisons)
     if (c.entry)
       models.comparisons.push_back(
-          make<AerodynamicModel>(registry, c, wf.reference, geometry, log, output_dir));
+          make<AerodynamicModel>(registry, c, wf.reference, geometry, log, output_dir, wf.threads));
   return models;
 }
 

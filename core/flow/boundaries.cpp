@@ -258,10 +258,21 @@ Boundaries::Boundaries(const std::vector<FlowBlock>& blocks, const std::vector<F
                       blocks[std::size_t(p.block)].name, kFaceNames[p.face], p.a + 1, p.c + 1));
     kind = it->second;
   }
+  // Each halo cell is the target of one copy, so their order is free: by target block, for the
+  // threads to fill a block's halos each.
+  std::stable_sort(copies_.begin(), copies_.end(), [](const HaloCopy& p, const HaloCopy& q) {
+    return p.target_block < q.target_block;
+  });
+  first_copy_.assign(blocks.size() + 1, copies_.size());
+  for (std::size_t n = copies_.size(); n-- > 0;)
+    first_copy_[std::size_t(copies_[n].target_block)] = n;
+  for (std::size_t bi = blocks.size(); bi-- > 0;)
+    first_copy_[bi] = std::min(first_copy_[bi], first_copy_[bi + 1]);
 }
 
-void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf) const {
-  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
+                       const parallel::BlockThreads& threads) const {
+  threads.forEach(blocks.size(), [&](std::size_t bi, int) {
     FlowBlock& b = blocks[bi];
     for (const FaceBoundary& fb : faces_[bi]) {
       for (long c = 0; c < fb.extent[1]; ++c)
@@ -331,10 +342,15 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf) co
           }
         }
     }
-  }
-  for (const HaloCopy& copy : copies_)
-    setPrimitive(blocks[std::size_t(copy.target_block)], copy.target,
-                 primitive(blocks[std::size_t(copy.donor_block)], copy.donor));
+  });
+  // The donors are interior cells, which the boundaries above never write.
+  threads.forEach(blocks.size(), [&](std::size_t bi, int) {
+    for (std::size_t n = first_copy_[bi]; n < first_copy_[bi + 1]; ++n) {
+      const HaloCopy& copy = copies_[n];
+      setPrimitive(blocks[bi], copy.target,
+                   primitive(blocks[std::size_t(copy.donor_block)], copy.donor));
+    }
+  });
 }
 
 void Boundaries::exchange(std::vector<FlowBlock>& blocks,

@@ -24,6 +24,7 @@
 
 #include "flow/flow_block.hpp"
 #include "mesh/boundary_kind.hpp"
+#include "parallel/block_threads.hpp"
 
 namespace gustwb::flow {
 
@@ -82,8 +83,10 @@ class Boundaries {
   // gustwb::Error naming block and face when a face cell has neither.
   Boundaries(const std::vector<FlowBlock>& blocks, const std::vector<FaceKinds>& kinds);
 
-  // Fills every halo layer of every block.
-  void apply(std::vector<FlowBlock>& blocks, const Freestream& inf) const;
+  // Fills every halo layer of every block: each block's physical boundaries, then the interface
+  // copies into each block's halos, a block a thread.
+  void apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
+             const parallel::BlockThreads& threads = {}) const;
 
   // The interface halo cells of a per-cell field (as the eddy viscosity) take their donors'
   // values; blocks whose field is empty are left alone.
@@ -102,12 +105,13 @@ class Boundaries {
 
   const std::vector<std::array<FaceBoundary, 6>>& faces() const { return faces_; }
   std::size_t interfaceCells() const { return copies_.size() / kHalo; }
-  // Every interface halo cell and its donor.
+  // Every interface halo cell and its donor, in the order of their target blocks.
   const std::vector<HaloCopy>& copies() const { return copies_; }
 
  private:
   std::vector<std::array<FaceBoundary, 6>> faces_;
   std::vector<HaloCopy> copies_;
+  std::vector<std::size_t> first_copy_;  // per block, where its copies begin; one past: the end
   bool no_slip_ = false, adiabatic_ = true;
   double wall_theta_ = 0.0;
 };

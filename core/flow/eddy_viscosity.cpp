@@ -8,13 +8,19 @@
 
 namespace gustwb::flow {
 
-void EddyViscosity::update(std::vector<FlowBlock>& blocks, const Boundaries& boundaries) {
+void EddyViscosity::update(std::vector<FlowBlock>& blocks, const Boundaries& boundaries,
+                           const parallel::BlockThreads& threads) {
   const double T_of = settings_.gamma * settings_.mach * settings_.mach;
-  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+  scratch_.resize(std::size_t(threads.threads()));
+  if (geometry_.size() != blocks.size()) geometry_.assign(blocks.size(), Lines{});
+  threads.forEach(blocks.size(), [&](std::size_t bi, int slot) {
     FlowBlock& b = blocks[bi];
     b.mu_t.assign(b.size(), 0.0);
     const int d = b.viscous_direction;
-    if (d < 0) continue;
+    if (d < 0) return;
+    std::vector<double>& mu_laminar = scratch_[std::size_t(slot)].mu_laminar;
+    std::vector<double>& vorticity = scratch_[std::size_t(slot)].vorticity;
+    std::vector<double>& speed = scratch_[std::size_t(slot)].speed;
     const auto& faces = boundaries.faces()[bi];
     auto holdsWalls = [&](int face) {
       for (BoundaryKind k : faces[std::size_t(face)].kind)
@@ -22,19 +28,19 @@ void EddyViscosity::update(std::vector<FlowBlock>& blocks, const Boundaries& bou
       return false;
     };
     const bool low = holdsWalls(2 * d), high = holdsWalls(2 * d + 1);
-    if (!low && !high) continue;
+    if (!low && !high) return;
     const std::size_t n = b.size();
-    mu_laminar_.assign(n, 1.0);
-    vorticity_.assign(n, 0.0);
-    speed_.assign(n, 0.0);
+    mu_laminar.assign(n, 1.0);
+    vorticity.assign(n, 0.0);
+    speed.assign(n, 0.0);
     const auto& W = b.W.v;
     // Per cell: laminar viscosity, speed, |curl u| (Green-Gauss: curl u = sum_f S_f x u_f / V).
     for (long k = 0; k < b.cells[2]; ++k)
       for (long j = 0; j < b.cells[1]; ++j)
         for (long i = 0; i < b.cells[0]; ++i) {
           const std::size_t m = std::size_t(b.index(i, j, k));
-          mu_laminar_[m] = sutherlandViscosity(T_of * W[4][m] / W[0][m], settings_.sutherland);
-          speed_[m] = std::sqrt(W[1][m] * W[1][m] + W[2][m] * W[2][m] + W[3][m] * W[3][m]);
+          mu_laminar[m] = sutherlandViscosity(T_of * W[4][m] / W[0][m], settings_.sutherland);
+          speed[m] = std::sqrt(W[1][m] * W[1][m] + W[2][m] * W[2][m] + W[3][m] * W[3][m]);
           Eigen::Vector3d curl = Eigen::Vector3d::Zero();
           const std::array<long, 3> ijk{i, j, k};
           for (int e = 0; e < 3; ++e) {
@@ -51,10 +57,9 @@ void EddyViscosity::update(std::vector<FlowBlock>& blocks, const Boundaries& bou
               curl += S.cross(u);
             }
           }
-          vorticity_[m] = curl.norm() / b.volume(i, j, k);
+          vorticity[m] = curl.norm() / b.volume(i, j, k);
         }
     // The lines, and the distance of their cells from where they start (once a grid).
-    if (geometry_.size() != blocks.size()) geometry_.assign(blocks.size(), Lines{});
     Lines& g = geometry_[bi];
     const bool build = g.metrics_id != b.metrics.id;
     if (build) {
@@ -91,14 +96,14 @@ void EddyViscosity::update(std::vector<FlowBlock>& blocks, const Boundaries& bou
     TurbulenceInput in;
     in.cells = n;
     in.density = W[0].data();
-    in.mu_laminar = mu_laminar_.data();
-    in.vorticity = vorticity_.data();
-    in.speed = speed_.data();
+    in.mu_laminar = mu_laminar.data();
+    in.vorticity = vorticity.data();
+    in.speed = speed.data();
     in.wall_distance = g.distance.data();
     in.lines = g.lines;
     in.reynolds = settings_.reynolds;
     model_.eddyViscosity(in, b.mu_t);
-  }
+  });
   // Across a wake cut (or any interface) the viscous flux averages the two sides' mu_t: the
   // halo cells carry the neighbour's (zero there, the cut's faces took half the wake's).
   boundaries.exchange(blocks, &FlowBlock::mu_t);

@@ -19,6 +19,7 @@
 #include "flow/boundaries.hpp"
 #include "flow/viscous_residual.hpp"
 #include "gustwb/turbulence_model.hpp"
+#include "parallel/block_threads.hpp"
 
 namespace gustwb::flow {
 
@@ -27,13 +28,18 @@ class EddyViscosity {
   EddyViscosity(const TurbulenceModel& model, const ViscousSettings& settings)
       : model_(model), settings_(settings) {}
 
-  // b.mu_t of every block (halo cells zero).
-  void update(std::vector<FlowBlock>& blocks, const Boundaries& boundaries);
+  // b.mu_t of every block (halo cells zero), a block a thread.
+  void update(std::vector<FlowBlock>& blocks, const Boundaries& boundaries,
+              const parallel::BlockThreads& threads = {});
 
  private:
   const TurbulenceModel& model_;
   ViscousSettings settings_;
-  std::vector<double> mu_laminar_, vorticity_, speed_;
+  // Per thread slot: the cells' laminar viscosity, vorticity and speed of the block at hand.
+  struct Scratch {
+    std::vector<double> mu_laminar, vorticity, speed;
+  };
+  std::vector<Scratch> scratch_;
   // The geometry of each block's lines, kept until its metrics change (a moving grid).
   struct Lines {
     std::uint64_t metrics_id = 0;

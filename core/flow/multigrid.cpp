@@ -83,6 +83,7 @@ Multigrid::Multigrid(FlowSolver& finest, int levels, double damping, int cycle_i
     // each level a different mu_t, and with the finest level's held the coarse corrections drove
     // the RAE 2822's far wake to negative pressures.
     coarse_.back()->setImplicitLines(finest.implicitLines());
+    coarse_.back()->setThreads(finest.threads().threads());
     restricted_.emplace_back(coarse_.back()->blocks().size());
     above = coarse_.back().get();
   }
@@ -94,7 +95,7 @@ void Multigrid::followFinest() {
   for (std::size_t level = 0; level < coarse_.size(); ++level) {
     const FlowSolver& fine = level == 0 ? finest_ : *coarse_[level - 1];
     FlowSolver& coarse = *coarse_[level];
-    for (std::size_t bi = 0; bi < coarse.blocks().size(); ++bi) {
+    coarse.threads().forEach(coarse.blocks().size(), [&](std::size_t bi, int) {
       const FlowBlock& f = fine.blocks()[bi];
       FlowBlock& c = coarse.blocks()[bi];
       const std::array<long, 3> r = {f.cells[0] / c.cells[0], f.cells[1] / c.cells[1],
@@ -147,7 +148,7 @@ void Multigrid::followFinest() {
         if (!c.time_diagonal.empty()) c.time_diagonal[mc] += f.time_diagonal[mf];
         if (!c.gust_flux_sum.empty()) c.gust_flux_sum[mc] += f.gust_flux_sum[mf];
       });
-    }
+    });
   }
 }
 
@@ -168,7 +169,9 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
   const double g = fine.freestream().gamma;
   // The fine residual at the smoothed state (with its own forcing), summed into the coarse cells.
   fine.evaluateResidual();
-  for (std::size_t bi = 0; bi < coarse.blocks().size(); ++bi) {
+  const parallel::BlockThreads& threads = coarse.threads();
+  const std::size_t blocks = coarse.blocks().size();
+  threads.forEach(blocks, [&](std::size_t bi, int) {
     FlowBlock& c = coarse.blocks()[bi];
     const FlowBlock& f = fine.blocks()[bi];
     Field& iq = restricted_[level][bi];
@@ -202,24 +205,24 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
           if (!c.mu_t.empty()) c.mu_t[m] /= volume[m];
         }
     primitiveFromConserved(c, g);
-  }
+  });
   coarse.boundaries().exchange(coarse.blocks(), &FlowBlock::mu_t);
   // P_H = sum R_h - R_H(I Q_h): evaluate the coarse residual without forcing.
-  std::vector<Field> summed;
-  for (FlowBlock& c : coarse.blocks()) {
-    summed.push_back(c.P);
+  std::vector<Field> summed(blocks);
+  threads.forEach(blocks, [&](std::size_t bi, int) {
+    FlowBlock& c = coarse.blocks()[bi];
+    summed[bi] = c.P;
     for (auto& v : c.P.v) std::fill(v.begin(), v.end(), 0.0);
-  }
+  });
   coarse.evaluateResidual();
-  for (std::size_t bi = 0; bi < coarse.blocks().size(); ++bi) {
+  // Smooth the coarse level, then go down further. Its residual with the forcing is R_H(I Q_h) +
+  // P_H = sum R_h, already at hand: no second evaluation (the halos were filled by the first).
+  threads.forEach(blocks, [&](std::size_t bi, int) {
     FlowBlock& c = coarse.blocks()[bi];
     for (int v = 0; v < kVars; ++v)
       for (std::size_t m = 0; m < c.size(); ++m) c.P.v[v][m] = summed[bi].v[v][m] - c.R.v[v][m];
-  }
-  // Smooth the coarse level, then go down further. Its residual with the forcing is R_H(I Q_h) +
-  // P_H = sum R_h, already at hand: no second evaluation (the halos were filled by the first).
-  for (std::size_t bi = 0; bi < coarse.blocks().size(); ++bi)
-    coarse.blocks()[bi].R = std::move(summed[bi]);
+    c.R = std::move(summed[bi]);
+  });
   coarse.relax(cfl, omega);
   descend(level + 1, cfl, omega);
   // A W-cycle visits the next level twice, smoothing this one again in between.
@@ -231,7 +234,7 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
   // Carry the coarse correction to the fine cells, interpolated (bi- or trilinearly, weights 3/4
   // and 1/4 per direction from the coarse cell and its neighbour towards the child; the cell
   // itself at a block's edge), where it keeps the state admissible.
-  for (std::size_t bi = 0; bi < coarse.blocks().size(); ++bi) {
+  threads.forEach(blocks, [&](std::size_t bi, int) {
     const FlowBlock& c = coarse.blocks()[bi];
     FlowBlock& f = fine.blocks()[bi];
     const Field& iq = restricted_[level][bi];
@@ -286,7 +289,7 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
           for (int v = 0; v < kVars; ++v) f.Q.v[v][mf] = q[v];
         }
     primitiveFromConserved(f, g);
-  }
+  });
   // Post-smoothing: one more iteration on the fine level damps what the injected correction
   // left at high frequency (at shocks most of all).
   fine.evaluateResidual();

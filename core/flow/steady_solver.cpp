@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <type_traits>
 #include <unordered_map>
 
 namespace gustwb::flow {
@@ -18,12 +19,28 @@ FlowSolver::FlowSolver(std::vector<FlowBlock> blocks, const std::vector<FaceKind
       reconstruction_(reconstruction),
       boundaries_(blocks_, kinds),
       freestream_(freestream),
-      residual_(flux, GasModel{freestream.gamma}, reconstruction),
-      lusgs_(freestream.gamma) {}
+      residual_(1, InviscidResidual(flux, GasModel{freestream.gamma}, reconstruction)),
+      lusgs_(1, LuSgs(freestream.gamma)) {}
+
+void FlowSolver::setThreads(int threads) {
+  std::vector<std::size_t> cells;
+  for (const FlowBlock& b : blocks_)
+    cells.push_back(std::size_t(b.cells[0] * b.cells[1] * b.cells[2]));
+  threads_ = parallel::BlockThreads(cells, threads);
+  const auto slots = std::size_t(threads_.threads());
+  auto perSlot = [slots](auto& scratch) {
+    if (scratch.empty()) return;
+    std::remove_reference_t<decltype(scratch)> filled(slots, scratch.front());
+    scratch.swap(filled);
+  };
+  perSlot(residual_);
+  perSlot(lusgs_);
+  perSlot(viscous_);
+}
 
 void FlowSolver::setViscous(const ViscousSettings& settings) {
-  viscous_.emplace(settings);
-  residual_.setViscous(true);
+  viscous_ = std::vector<ViscousResidual>(residual_.size(), ViscousResidual(settings));
+  for (InviscidResidual& r : residual_) r.setViscous(true);
   boundaries_.setNoSlip(
       settings.adiabatic_walls,
       settings.wall_temperature / (settings.gamma * settings.mach * settings.mach));
@@ -105,7 +122,7 @@ double FlowSolver::liftCirculation() const {
 
 void FlowSolver::setTurbulence(const TurbulenceModel& model) {
   turbulence_ = &model;
-  eddy_.emplace(model, viscous_->settings());
+  eddy_.emplace(model, *viscous());
 }
 
 std::size_t FlowSolver::cells() const {
@@ -124,14 +141,15 @@ void FlowSolver::initializeFreestream() {
 }
 
 void FlowSolver::evaluateResidual() {
-  boundaries_.apply(blocks_, freestream_);
+  boundaries_.apply(blocks_, freestream_, threads_);
   // Q needs no refresh here: every step that changes the interior state (initialisation,
   // relax, the multigrid transfers, the explicit steps) sets Q and W together, and the halo
   // cells' Q is never read.
-  if (eddy_ && !eddy_frozen_) eddy_->update(blocks_, boundaries_);
-  for (FlowBlock& b : blocks_) {
-    residual_.compute(b);
-    if (viscous_) viscous_->add(b);
+  if (eddy_ && !eddy_frozen_) eddy_->update(blocks_, boundaries_, threads_);
+  threads_.forEach(blocks_.size(), [&](std::size_t bi, int slot) {
+    FlowBlock& b = blocks_[bi];
+    residual_[std::size_t(slot)].compute(b);
+    if (!viscous_.empty()) viscous_[std::size_t(slot)].add(b);
     if (!b.P.v[0].empty())
       for (int v = 0; v < kVars; ++v)
         for (std::size_t m = 0; m < b.size(); ++m) b.R.v[v][m] += b.P.v[v][m];
@@ -144,13 +162,14 @@ void FlowSolver::evaluateResidual() {
     if (!b.gust_flux_sum.empty())
       for (int v = 0; v < kVars; ++v)
         for (std::size_t m = 0; m < b.size(); ++m) b.R.v[v][m] += b.gust_flux_sum[m] * b.Q.v[v][m];
-  }
+  });
 }
 
 double FlowSolver::residualNorm() const {
-  double sum = 0.0;
-  std::size_t n = 0;
-  for (const FlowBlock& b : blocks_) {
+  // Each block's sum, added in block order (the same bits at any thread count).
+  const double sum = parallel::sumOverBlocks(threads_, blocks_.size(), [&](std::size_t bi) {
+    const FlowBlock& b = blocks_[bi];
+    double block_sum = 0.0;
     const long cells = b.cells[std::size_t(b.contiguous())];
     forEachLine(b, [&](const std::array<long, 3>& ijk) {
       const double* R = b.R.v[0].data() + b.index(ijk[0], ijk[1], ijk[2]);
@@ -159,12 +178,12 @@ double FlowSolver::residualNorm() const {
           b.metrics.cell(std::size_t(ijk[0]), std::size_t(ijk[1]), std::size_t(ijk[2]));
       for (long i = 0; i < cells; ++i) {
         const double r = R[i] / V[i];
-        sum += r * r;
+        block_sum += r * r;
       }
-      n += std::size_t(cells);
     });
-  }
-  return std::sqrt(sum / double(n));
+    return block_sum;
+  });
+  return std::sqrt(sum / double(this->cells()));
 }
 
 ResidualPeak FlowSolver::residualPeak() const {
@@ -188,12 +207,13 @@ ResidualPeak FlowSolver::residualPeak() const {
 }
 
 void FlowSolver::relax(double cfl, double omega) {
-  for (FlowBlock& b : blocks_) {
-    lusgs_.solve(b, cfl, omega);
+  threads_.forEach(blocks_.size(), [&](std::size_t bi, int slot) {
+    FlowBlock& b = blocks_[bi];
+    lusgs_[std::size_t(slot)].solve(b, cfl, omega);
     for (int v = 0; v < kVars; ++v)
       for (std::size_t m = 0; m < b.size(); ++m) b.Q.v[v][m] += b.dQ.v[v][m];
     primitiveFromConserved(b, freestream_.gamma);
-  }
+  });
 }
 
 double FlowSolver::iterate(double cfl, double omega) {
@@ -212,8 +232,8 @@ void FlowSolver::stepExplicit(double dt) {
         conservedFromPrimitive(b, g);
         b.dQ = b.Q;  // Q^n, kept for the second stage
       }
-      residual_.compute(b);
-      if (viscous_) viscous_->add(b);
+      residual_.front().compute(b);
+      if (!viscous_.empty()) viscous_.front().add(b);
       for (long k = 0; k < b.cells[2]; ++k)
         for (long j = 0; j < b.cells[1]; ++j)
           for (long i = 0; i < b.cells[0]; ++i) {
@@ -279,7 +299,7 @@ SteadyResult FlowSolver::solveSteady(const SteadySettings& s,
     result.orders = r > 0.0 && first > 0.0 ? std::log10(first / r) : 0.0;
     if (progress) progress(it + 1, r);
     if (first > 0.0 && result.orders >= s.residual_drop) break;
-    if (first == 0.0 && !viscous_) break;  // a uniform flow that stays uniform
+    if (first == 0.0 && viscous_.empty()) break;  // a uniform flow that stays uniform
   }
   freezeEddyViscosity(false);  // time-accurate steps update it again
   return result;

@@ -13,6 +13,7 @@
 #include "flow/lusgs.hpp"
 #include "flow/surface_loads.hpp"
 #include "flow/viscous_residual.hpp"
+#include "parallel/block_threads.hpp"
 
 namespace gustwb::flow {
 
@@ -78,11 +79,18 @@ class FlowSolver {
   // its wall faces, else of its symmetry faces, else its last direction with cells) and walls
   // without slip (flow/viscous_residual.hpp).
   void setViscous(const ViscousSettings& settings);
-  const ViscousSettings* viscous() const { return viscous_ ? &viscous_->settings() : nullptr; }
+  const ViscousSettings* viscous() const {
+    return viscous_.empty() ? nullptr : &viscous_.front().settings();
+  }
   // LU-SGS implicit along each block's wall-normal lines (true; the direction as setViscous
   // finds it, walls first) or point by point (false, the default).
   void setImplicitLines(bool on);
   bool implicitLines() const { return implicit_lines_; }
+  // Spreads the blocks over `threads` threads (parallel/block_threads.hpp): the boundary
+  // conditions, the residual, the LU-SGS update and the norms run a block a thread, every
+  // block's scratch its thread's own; the result is the same bits at any count.
+  void setThreads(int threads);
+  const parallel::BlockThreads& threads() const { return threads_; }
   // The eddy viscosity of a turbulence model (after setViscous; the model outlives the solver),
   // updated at every residual evaluation.
   void setTurbulence(const TurbulenceModel& model);
@@ -116,9 +124,11 @@ class FlowSolver {
   Reconstruction reconstruction_;
   Boundaries boundaries_;
   Freestream freestream_;
-  InviscidResidual residual_;
-  LuSgs lusgs_;
-  std::optional<ViscousResidual> viscous_;
+  // Per thread slot (threads_): each holds work arrays of the blocks its thread computes.
+  std::vector<InviscidResidual> residual_;
+  std::vector<LuSgs> lusgs_;
+  std::vector<ViscousResidual> viscous_;  // empty: inviscid
+  parallel::BlockThreads threads_;
   const TurbulenceModel* turbulence_ = nullptr;
   std::optional<EddyViscosity> eddy_;
   bool eddy_frozen_ = false;

@@ -36,7 +36,7 @@ void UnsteadyFlow::beginStep(double dt, double phi) {
   phi_ = phi;
   gust_ = false;
   auto& blocks = solver_.blocks();
-  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+  solver_.threads().forEach(blocks.size(), [&](std::size_t bi, int) {
     FlowBlock& b = blocks[bi];
     const Level &n = now_[bi], &m = before_[bi];
     b.time_source.resize(b.size());
@@ -59,7 +59,7 @@ void UnsteadyFlow::beginStep(double dt, double phi) {
     updateGridFlux(bi);
     for (auto& g : gust_flux_[bi]) g.clear();
     compose(bi);
-  }
+  });
 }
 
 void UnsteadyFlow::moveGrid(const std::vector<mesh::StructuredBlock>& grids) {
@@ -69,7 +69,7 @@ void UnsteadyFlow::moveGrid(const std::vector<mesh::StructuredBlock>& grids) {
     throw Error(
         fmt::format("unsteady flow: {} moved grids for {} blocks", grids.size(), blocks.size()));
   moving_ = true;
-  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+  solver_.threads().forEach(blocks.size(), [&](std::size_t bi, int) {
     FlowBlock& b = blocks[bi];
     if (grids[bi].points != b.grid.points)
       throw Error(
@@ -94,7 +94,7 @@ void UnsteadyFlow::moveGrid(const std::vector<mesh::StructuredBlock>& grids) {
             b.name, "ijk"[d], "ijk"[d]));
     updateGridFlux(bi);
     compose(bi);
-  }
+  });
 }
 
 void UnsteadyFlow::updateGridFlux(std::size_t bi) {
@@ -230,14 +230,14 @@ double UnsteadyFlow::subiterate(double cfl, double omega) {
 void UnsteadyFlow::endStep() {
   auto& blocks = solver_.blocks();
   before_.swap(now_);
-  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+  solver_.threads().forEach(blocks.size(), [&](std::size_t bi, int) {
     const FlowBlock& b = blocks[bi];
     Level& n = now_[bi];
     n.Q = b.Q;
     n.V = b.metrics.volume;
     if (moving_) n.grid = b.grid;
     n.swept = swept_next_[bi];
-  }
+  });
 }
 
 void UnsteadyFlow::save(io::ByteWriter& out) const {

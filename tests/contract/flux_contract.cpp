@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <thread>
 
 #include "contract_checks.hpp"
 #include "gustwb/euler_flux.hpp"
@@ -214,6 +215,68 @@ TEST_P(FluxContract, BatchEqualsFaceByFaceAndScalesWithArea) {
     EXPECT_TRUE(same(m[k], one[0] * area)) << m[k] << " against " << one[0] * area;
     EXPECT_TRUE(same(e[k], one[4] * area)) << e[k] << " against " << one[4] * area;
   }
+}
+
+// parallel.threads: one scheme object serves every thread's blocks at once (flux_scheme.hpp), so
+// its flux may keep no state between calls. Four threads each evaluate their own batch many times
+// over through the one object; every answer must be the bits that batch gives alone.
+TEST_P(FluxContract, OneObjectServesManyThreadsAtOnce) {
+  auto s = make();
+  constexpr std::size_t n = 64, kThreads = 4;
+  struct Batch {
+    std::vector<double> in[15], out[5];
+  };
+  std::vector<Batch> batches(kThreads);
+  auto evaluate = [&](Batch& b) {
+    const FaceStates faces{n,
+                           b.in[0].data(),
+                           b.in[1].data(),
+                           b.in[2].data(),
+                           b.in[3].data(),
+                           b.in[4].data(),
+                           b.in[5].data(),
+                           b.in[6].data(),
+                           b.in[7].data(),
+                           b.in[8].data(),
+                           b.in[9].data(),
+                           b.in[10].data(),
+                           b.in[11].data(),
+                           b.in[12].data(),
+                           b.in[13].data(),
+                           b.in[14].data()};
+    s->flux(GasModel{kGamma}, faces,
+            FaceFluxes{b.out[0].data(), b.out[1].data(), b.out[2].data(), b.out[3].data(),
+                       b.out[4].data()});
+  };
+  std::vector<std::vector<double>> alone(kThreads);
+  for (std::size_t t = 0; t < kThreads; ++t) {
+    std::mt19937 g(unsigned(100 + t));
+    Batch& b = batches[t];
+    for (auto& v : b.in) v.resize(n);
+    for (auto& v : b.out) v.assign(n, 0.0);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Primitive l = randomState(g), r = randomState(g);
+      const Face f = randomFace(g);
+      const double values[] = {l.rho, l.u, l.v,  l.w,  l.p,  r.rho, r.u,  r.v,
+                               r.w,   r.p, f.nx, f.ny, f.nz, 1.0,   f.v_g};
+      for (int c = 0; c < 15; ++c) b.in[c][k] = values[c];
+    }
+    evaluate(b);
+    for (const auto& v : b.out) alone[t].insert(alone[t].end(), v.begin(), v.end());
+  }
+  std::vector<int> wrong(kThreads, 0);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (int repeat = 0; repeat < 500; ++repeat) {
+        evaluate(batches[t]);
+        std::vector<double> got;
+        for (const auto& v : batches[t].out) got.insert(got.end(), v.begin(), v.end());
+        if (got != alone[t]) ++wrong[t];
+      }
+    });
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(wrong, std::vector<int>(kThreads, 0));
 }
 
 INSTANTIATE_TEST_SUITE_P(Discovered, FluxContract,

@@ -3,6 +3,7 @@
 // flow, vanishing towards the wall, independent of where in the block's arrays a line lies
 // (a grid shifted or renumbered gives the same values), deterministic.
 #include <cmath>
+#include <thread>
 #include <vector>
 
 #include "contract_checks.hpp"
@@ -42,7 +43,8 @@ class TurbulenceContract : public ::testing::TestWithParam<std::string> {
   // mu_t along the profile, the line stored from `offset` on with `stride` in an array of
   // `size` cells (the other cells hold a uniform flow).
   std::vector<double> eddy(const Profile& p, bool wake = false, std::size_t offset = 0,
-                           std::ptrdiff_t stride = 1, std::size_t size = 0) const {
+                           std::ptrdiff_t stride = 1, std::size_t size = 0,
+                           const TurbulenceModel* model = nullptr) const {
     const std::size_t n = p.y.size();
     if (size == 0) size = n;
     std::vector<double> rho(size, 1.0), mu(size, 1.0), omega(size, 0.0), speed(size, 1.0),
@@ -65,7 +67,10 @@ class TurbulenceContract : public ::testing::TestWithParam<std::string> {
     in.wall_distance = y.data();
     in.lines = std::span<const WallNormalLine>(&line, 1);
     in.reynolds = 1e7;
-    make()->eddyViscosity(in, mu_t);
+    if (model)
+      model->eddyViscosity(in, mu_t);
+    else
+      make()->eddyViscosity(in, mu_t);
     std::vector<double> out(n);
     for (std::size_t k = 0; k < n; ++k)
       out[k] = mu_t[std::size_t(std::ptrdiff_t(offset) + std::ptrdiff_t(k) * stride)];
@@ -129,6 +134,27 @@ TEST_P(TurbulenceContract, IndependentOfWhereTheLineLiesInTheBlock) {
   ASSERT_EQ(here.size(), there.size());
   for (std::size_t k = 0; k < here.size(); ++k) EXPECT_EQ(here[k], there[k]) << k;
   EXPECT_EQ(eddy(p), here);  // and the same again: no hidden state
+}
+
+// parallel.threads: one model object serves every thread's blocks at once
+// (turbulence_model.hpp), so it may keep no state between calls. Three threads, each its own
+// profile many times over through the one object: every answer the bits of that profile alone.
+TEST_P(TurbulenceContract, OneObjectServesManyThreadsAtOnce) {
+  const auto model = make();
+  const std::vector<Profile> profiles{attached(), separated(), attached()};
+  const std::vector<bool> wake{false, false, true};
+  std::vector<std::vector<double>> alone;
+  for (std::size_t t = 0; t < profiles.size(); ++t)
+    alone.push_back(eddy(profiles[t], wake[t], 0, 1, 0, model.get()));
+  std::vector<int> wrong(profiles.size(), 0);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < profiles.size(); ++t)
+    threads.emplace_back([&, t] {
+      for (int repeat = 0; repeat < 300; ++repeat)
+        if (eddy(profiles[t], wake[t], 0, 1, 0, model.get()) != alone[t]) ++wrong[t];
+    });
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(wrong, std::vector<int>(profiles.size(), 0));
 }
 
 INSTANTIATE_TEST_SUITE_P(Discovered, TurbulenceContract,

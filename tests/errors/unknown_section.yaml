@@ -1,5 +1,5 @@
 # A misspelt top-level section.
-# expect: {file}:24:1: error: times: unknown section; did you mean 'time'? (a workflow has: case, reference, geometry, aerodynamics, compare_with, structure, gust, time, output, plugins, sweep)
+# expect: {file}:24:1: error: times: unknown section; did you mean 'time'? (a workflow has: case, reference, geometry, aerodynamics, compare_with, structure, gust, time, output, plugins, sweep, parallel)
 # expect: {file}:5:1: error: time.dt: missing required key: a real number > 0 [c/V] (Time step, nondimensional (chords flown))
 # expect: {file}:5:1: error: time.steps: missing required key: an integer >= 0, <= 100000000 (Number of time steps (0: the cruise solution only))
 case: error_case

@@ -42,6 +42,8 @@ class GUSTWB_API FluxScheme : public PluginObject {
   static constexpr PluginKind kind = PluginKind::Flux;
   ~FluxScheme() override;
 
+  // Called on one object from several threads at once (a block a thread, the workflow's
+  // parallel.threads): it must keep no state between calls.
   virtual void flux(const GasModel& gas, const FaceStates& faces, const FaceFluxes& out) const = 0;
 };
 

@@ -42,6 +42,9 @@ struct PluginContext {
   // The workflow's geometry section (gustwb/geometry.hpp), the aircraft in the body frame [m];
   // null when the workflow has none.
   const AircraftGeometry* geometry = nullptr;
+  // Threads the plugin may spread its own work over (the workflow's parallel.threads, >= 1);
+  // its results must not depend on the number.
+  int threads = 1;
 };
 
 // The plugin of kind Interface::kind that a Plugin parameter names.

@@ -37,7 +37,8 @@ class GUSTWB_API TurbulenceModel : public PluginObject {
   static constexpr PluginKind kind = PluginKind::Turbulence;
   ~TurbulenceModel() override;
 
-  // mu_t [mu_inf] for every cell of the block.
+  // mu_t [mu_inf] for every cell of the block. Called on one object from several threads at once
+  // (a block a thread, the workflow's parallel.threads): it must keep no state between calls.
   virtual void eddyViscosity(const TurbulenceInput& input, std::span<double> mu_t) const = 0;
 };
 
