@@ -49,8 +49,8 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 # Threads over a rank's blocks (core/parallel/block_threads.hpp): GCC's libgomp.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-# Debian's VTK targets name MPI::MPI_C (VTK::mpi) whichever modules are asked for.
-find_package(MPI COMPONENTS C)
+# MPI over blocks (core/parallel/ranks.hpp; Debian's Open MPI, which VTK's targets name too).
+find_package(MPI REQUIRED COMPONENTS C)
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel
   IOXML IOImage

@@ -69,6 +69,7 @@ add_library(gustwb_core SHARED
   flow/multigrid.cpp
   flow/unsteady_solver.cpp
   parallel/block_threads.cpp
+  parallel/ranks.cpp
   plugin/registry.cpp
   plugin/elf_image.cpp
   atmosphere/isa.cpp
@@ -106,7 +107,7 @@ find_path(CGNS_INCLUDE_DIR cgnslib.h REQUIRED)
 find_library(CGNS_LIBRARY cgns REQUIRED)
 target_link_libraries(gustwb_core
   PUBLIC Eigen3::Eigen spdlog::spdlog
-  PRIVATE yaml-cpp ${CMAKE_DL_LIBS} ${CGNS_LIBRARY} OpenMP::OpenMP_CXX)
+  PRIVATE yaml-cpp ${CMAKE_DL_LIBS} ${CGNS_LIBRARY} OpenMP::OpenMP_CXX MPI::MPI_C)
 target_include_directories(gustwb_core SYSTEM PRIVATE ${CGNS_INCLUDE_DIR})
 set_target_properties(gustwb_core PROPERTIES
   OUTPUT_NAME gustwb_core

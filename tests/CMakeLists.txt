@@ -524,6 +524,18 @@ add_test(NAME restart.stop_and_resume
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/stop_and_resume)
 set_tests_properties(restart.stop_and_resume PROPERTIES
   PASS_REGULAR_EXPRESSION "history.csv, subiterations.csv and the field series identical")
+# MPI over blocks (issue 18): the solver distributed over 1 .. 4 ranks (oversubscribed on a
+# smaller machine) gives each rank's blocks the serial bits.
+add_executable(mpi_flow_tests parallel/mpi_flow_test.cpp)
+target_link_libraries(mpi_flow_tests PRIVATE gustwb_test_support GTest::gtest)
+foreach(np IN ITEMS 1 2 3 4)
+  add_test(NAME parallel.mpi_flow.np${np}
+           COMMAND ${MPIEXEC_EXECUTABLE} --oversubscribe ${MPIEXEC_NUMPROC_FLAG} ${np}
+                   $<TARGET_FILE:mpi_flow_tests>)
+  # Open MPI refuses root unless told (CI runs as root).
+  set_tests_properties(parallel.mpi_flow.np${np} PROPERTIES
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endforeach()
 # Threads over blocks (issue 18): the 3D coupled runs split into 8 blocks give the same bytes at
 # 1, 2 and 3 threads (history, checkpoint, cruise, fields), and resumed at 2 threads from 1.
 foreach(wf IN ITEMS wing_gust_3d wing_gust_3d_flexible)

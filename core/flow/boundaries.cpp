@@ -270,8 +270,55 @@ Boundaries::Boundaries(const std::vector<FlowBlock>& blocks, const std::vector<F
     first_copy_[bi] = std::min(first_copy_[bi], first_copy_[bi + 1]);
 }
 
+void Boundaries::distribute(const parallel::BlockThreads& threads) {
+  peers_.clear();
+  remote_at_.clear();
+  remote_from_.clear();
+  ranks_ = &threads.ranks();
+  owner_ = threads.owner();
+  const std::vector<int>& owner = owner_;
+  if (owner.empty()) return;
+  const int me = ranks_->rank();
+  peers_.resize(std::size_t(ranks_->size()));
+  remote_at_.assign(copies_.size(), -1);
+  remote_from_.assign(copies_.size(), -1);
+  for (std::size_t n = 0; n < copies_.size(); ++n) {
+    const int from = owner[std::size_t(copies_[n].donor_block)];
+    const int to = owner[std::size_t(copies_[n].target_block)];
+    if (from == to) continue;
+    if (to == me) {
+      remote_at_[n] = long(peers_[std::size_t(from)].receive.size());
+      remote_from_[n] = from;
+      peers_[std::size_t(from)].receive.push_back(n);
+    }
+    if (from == me) peers_[std::size_t(to)].send.push_back(n);
+  }
+}
+
+void Boundaries::exchangeRemote(const std::function<void(const HaloCopy&, double*)>& pack,
+                                int width, std::vector<std::vector<double>>& received) const {
+  std::vector<std::vector<double>> send(peers_.size());
+  received.assign(peers_.size(), {});
+  for (std::size_t r = 0; r < peers_.size(); ++r) {
+    send[r].resize(std::size_t(width) * peers_[r].send.size());
+    for (std::size_t k = 0; k < peers_[r].send.size(); ++k)
+      pack(copies_[peers_[r].send[k]], send[r].data() + std::size_t(width) * k);
+    received[r].resize(std::size_t(width) * peers_[r].receive.size());
+  }
+  ranks_->exchange(send, received);
+}
+
 void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
                        const parallel::BlockThreads& threads) const {
+  // The donors on other ranks first: interior cells, which nothing below writes.
+  std::vector<std::vector<double>> received;
+  if (!peers_.empty())
+    exchangeRemote(
+        [&](const HaloCopy& c, double* out) {
+          const auto w = primitive(blocks[std::size_t(c.donor_block)], c.donor);
+          std::copy(w.begin(), w.end(), out);
+        },
+        kVars, received);
   threads.forEach(blocks.size(), [&](std::size_t bi, int) {
     FlowBlock& b = blocks[bi];
     for (const FaceBoundary& fb : faces_[bi]) {
@@ -347,6 +394,11 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
   threads.forEach(blocks.size(), [&](std::size_t bi, int) {
     for (std::size_t n = first_copy_[bi]; n < first_copy_[bi + 1]; ++n) {
       const HaloCopy& copy = copies_[n];
+      if (!remote_at_.empty() && remote_at_[n] >= 0) {
+        const double* w = received[std::size_t(remote_from_[n])].data() + kVars * remote_at_[n];
+        setPrimitive(blocks[bi], copy.target, {w[0], w[1], w[2], w[3], w[4]});
+        continue;
+      }
       setPrimitive(blocks[bi], copy.target,
                    primitive(blocks[std::size_t(copy.donor_block)], copy.donor));
     }
@@ -355,8 +407,25 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
 
 void Boundaries::exchange(std::vector<FlowBlock>& blocks,
                           std::vector<double> FlowBlock::*field) const {
-  for (const HaloCopy& copy : copies_) {
+  // From another rank: whether the donor block has the field, and its value.
+  std::vector<std::vector<double>> received;
+  if (!peers_.empty())
+    exchangeRemote(
+        [&](const HaloCopy& c, double* out) {
+          const std::vector<double>& donor = blocks[std::size_t(c.donor_block)].*field;
+          out[0] = donor.empty() ? 0.0 : 1.0;
+          out[1] = donor.empty() ? 0.0 : donor[std::size_t(c.donor)];
+        },
+        2, received);
+  for (std::size_t n = 0; n < copies_.size(); ++n) {
+    const HaloCopy& copy = copies_[n];
     std::vector<double>& target = blocks[std::size_t(copy.target_block)].*field;
+    if (!owner_.empty() && owner_[std::size_t(copy.target_block)] != ranks_->rank()) continue;
+    if (!remote_at_.empty() && remote_at_[n] >= 0) {
+      const double* v = received[std::size_t(remote_from_[n])].data() + 2 * remote_at_[n];
+      if (!target.empty() && v[0] != 0.0) target[std::size_t(copy.target)] = v[1];
+      continue;
+    }
     const std::vector<double>& donor = blocks[std::size_t(copy.donor_block)].*field;
     if (target.empty() || donor.empty()) continue;
     target[std::size_t(copy.target)] = donor[std::size_t(copy.donor)];

@@ -18,6 +18,7 @@
 // other cells of the same face, and those are interfaces.
 #pragma once
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -83,8 +84,13 @@ class Boundaries {
   // gustwb::Error naming block and face when a face cell has neither.
   Boundaries(const std::vector<FlowBlock>& blocks, const std::vector<FaceKinds>& kinds);
 
-  // Fills every halo layer of every block: each block's physical boundaries, then the interface
-  // copies into each block's halos, a block a thread.
+  // Which rank holds which block (threads.owner()): the interface copies between blocks of two
+  // ranks become messages. Without owners (one rank) every copy is local.
+  void distribute(const parallel::BlockThreads& threads);
+
+  // Fills every halo layer of every block this rank owns: the interface values from other ranks
+  // (one message a peer), each block's physical boundaries, then the interface copies into each
+  // block's halos, a block a thread. Collective when distributed.
   void apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
              const parallel::BlockThreads& threads = {}) const;
 
@@ -112,6 +118,20 @@ class Boundaries {
   std::vector<std::array<FaceBoundary, 6>> faces_;
   std::vector<HaloCopy> copies_;
   std::vector<std::size_t> first_copy_;  // per block, where its copies begin; one past: the end
+  // Distributed: per peer rank, the copies whose donors it sends here (their targets are this
+  // rank's) and those this rank sends it, both in the order of copies_; per copy, where its
+  // donor's value is in the message from its peer (-1: a local copy).
+  struct Peer {
+    std::vector<std::size_t> receive, send;
+  };
+  std::vector<Peer> peers_;  // empty: one rank
+  std::vector<long> remote_at_;
+  std::vector<int> remote_from_;
+  std::vector<int> owner_;  // the rank of each block (empty: one rank)
+  const parallel::Ranks* ranks_ = nullptr;
+  // The donors' values of one field for every peer (`width` doubles a copy, from pack).
+  void exchangeRemote(const std::function<void(const HaloCopy&, double*)>& pack, int width,
+                      std::vector<std::vector<double>>& received) const;
   bool no_slip_ = false, adiabatic_ = true;
   double wall_theta_ = 0.0;
 };

@@ -83,7 +83,8 @@ Multigrid::Multigrid(FlowSolver& finest, int levels, double damping, int cycle_i
     // each level a different mu_t, and with the finest level's held the coarse corrections drove
     // the RAE 2822's far wake to negative pressures.
     coarse_.back()->setImplicitLines(finest.implicitLines());
-    coarse_.back()->setThreads(finest.threads().threads());
+    coarse_.back()->setParallel(finest.threads().threads(), finest.threads().ranks(),
+                                finest.threads().owner());
     restricted_.emplace_back(coarse_.back()->blocks().size());
     above = coarse_.back().get();
   }

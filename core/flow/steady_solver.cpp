@@ -22,11 +22,12 @@ FlowSolver::FlowSolver(std::vector<FlowBlock> blocks, const std::vector<FaceKind
       residual_(1, InviscidResidual(flux, GasModel{freestream.gamma}, reconstruction)),
       lusgs_(1, LuSgs(freestream.gamma)) {}
 
-void FlowSolver::setThreads(int threads) {
+void FlowSolver::setParallel(int threads, const parallel::Ranks& ranks, std::vector<int> owner) {
   std::vector<std::size_t> cells;
   for (const FlowBlock& b : blocks_)
     cells.push_back(std::size_t(b.cells[0] * b.cells[1] * b.cells[2]));
-  threads_ = parallel::BlockThreads(cells, threads);
+  threads_ = parallel::BlockThreads(cells, threads, ranks, std::move(owner));
+  boundaries_.distribute(threads_);
   const auto slots = std::size_t(threads_.threads());
   auto perSlot = [slots](auto& scratch) {
     if (scratch.empty()) return;

@@ -86,10 +86,14 @@ class FlowSolver {
   // finds it, walls first) or point by point (false, the default).
   void setImplicitLines(bool on);
   bool implicitLines() const { return implicit_lines_; }
-  // Spreads the blocks over `threads` threads (parallel/block_threads.hpp): the boundary
-  // conditions, the residual, the LU-SGS update and the norms run a block a thread, every
-  // block's scratch its thread's own; the result is the same bits at any count.
-  void setThreads(int threads);
+  // Spreads the blocks over the ranks and each rank's blocks over `threads` threads
+  // (parallel/block_threads.hpp): every part of an iteration runs on the blocks' owners only, a
+  // block a thread, every block's scratch its thread's own; the halos between ranks go by
+  // message, the norms are summed in block order. The same bits at any rank and thread count.
+  // owner: the rank of each block (empty: balanced by cells). Collective: every rank calls it.
+  void setParallel(int threads, const parallel::Ranks& ranks = parallel::Ranks::single(),
+                   std::vector<int> owner = {});
+  void setThreads(int threads) { setParallel(threads, threads_.ranks(), threads_.owner()); }
   const parallel::BlockThreads& threads() const { return threads_; }
   // The eddy viscosity of a turbulence model (after setViscous; the model outlives the solver),
   // updated at every residual evaluation.

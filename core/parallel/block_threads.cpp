@@ -2,59 +2,57 @@
 
 #include <algorithm>
 #include <exception>
-#include <numeric>
 #include <thread>
 
 #include <omp.h>
 
 namespace gustwb::parallel {
 
-BlockThreads::BlockThreads(const std::vector<std::size_t>& block_cells, int threads) {
-  if (threads <= 1) return;
-  // Greedy longest-processing-time assignment: the largest block first, each to the least
-  // loaded slot (ties to the lower slot, so the assignment is the same on every run).
-  std::vector<std::size_t> order(block_cells.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return block_cells[a] > block_cells[b]; });
-  blocks_of_slot_.assign(std::size_t(threads), {});
-  std::vector<std::size_t> load(std::size_t(threads), 0);
-  for (std::size_t bi : order) {
-    const auto slot = std::size_t(std::min_element(load.begin(), load.end()) - load.begin());
-    load[slot] += block_cells[bi];
-    blocks_of_slot_[slot].push_back(bi);
-  }
-  for (auto& blocks : blocks_of_slot_) std::sort(blocks.begin(), blocks.end());
+BlockThreads::BlockThreads(const std::vector<std::size_t>& block_cells, int threads,
+                           const Ranks& ranks, std::vector<int> owner)
+    : threads_(std::max(threads, 1)), ranks_(&ranks), owner_(std::move(owner)) {
+  if (ranks.distributed() && owner_.empty()) owner_ = balanceBlocks(block_cells, ranks.size());
+  if (!ranks.distributed()) owner_.clear();
+  if (threads_ == 1 && owner_.empty()) return;
+  // This rank's blocks, balanced over its threads in the same way.
+  std::vector<std::size_t> mine, cells;
+  for (std::size_t bi = 0; bi < block_cells.size(); ++bi)
+    if (owns(bi)) {
+      mine.push_back(bi);
+      cells.push_back(block_cells[bi]);
+    }
+  const std::vector<int> slot = balanceBlocks(cells, threads_);
+  blocks_of_slot_.assign(std::size_t(threads_), {});
+  for (std::size_t n = 0; n < mine.size(); ++n)
+    blocks_of_slot_[std::size_t(slot[n])].push_back(mine[n]);
 }
 
 void BlockThreads::forEach(std::size_t blocks,
                            const std::function<void(std::size_t, int)>& work) const {
   std::vector<std::exception_ptr> error(blocks);
+  auto run = [&](std::size_t bi, int slot) {
+    try {
+      work(bi, slot);
+    } catch (...) {
+      error[bi] = std::current_exception();
+    }
+  };
   if (blocks_of_slot_.empty()) {
-    for (std::size_t bi = 0; bi < blocks; ++bi) try {
-        work(bi, 0);
-      } catch (...) {
-        error[bi] = std::current_exception();
-      }
-    for (const auto& e : error)
-      if (e) std::rethrow_exception(e);
-    return;
-  }
-  const int n = int(blocks_of_slot_.size());
+    for (std::size_t bi = 0; bi < blocks; ++bi) run(bi, 0);
+  } else if (threads_ == 1) {
+    for (std::size_t bi : blocks_of_slot_.front())
+      if (bi < blocks) run(bi, 0);
+  } else {
+    const int n = threads_;
 #pragma omp parallel num_threads(n)
-  {
-    const int slot = omp_get_thread_num();
-    // A team smaller than asked for (OMP_THREAD_LIMIT) leaves the rest of the slots to thread 0.
-    const int team = omp_get_num_threads();
-    for (int s = slot; s < n; s += team)
-      for (std::size_t bi : blocks_of_slot_[std::size_t(s)]) {
-        if (bi >= blocks) continue;
-        try {
-          work(bi, s);
-        } catch (...) {
-          error[bi] = std::current_exception();
-        }
-      }
+    {
+      // A team smaller than asked for (OMP_THREAD_LIMIT) leaves the rest of the slots to the
+      // threads it has; a slot is still worked by one thread only.
+      const int team = omp_get_num_threads();
+      for (int s = omp_get_thread_num(); s < n; s += team)
+        for (std::size_t bi : blocks_of_slot_[std::size_t(s)])
+          if (bi < blocks) run(bi, s);
+    }
   }
   for (const auto& e : error)
     if (e) std::rethrow_exception(e);
@@ -62,10 +60,11 @@ void BlockThreads::forEach(std::size_t blocks,
 
 double sumOverBlocks(const BlockThreads& threads, std::size_t blocks,
                      const std::function<double(std::size_t)>& part) {
-  std::vector<double> parts(blocks, 0.0);
-  threads.forEach(blocks, [&](std::size_t bi, int) { parts[bi] = part(bi); });
+  std::vector<std::vector<double>> parts(blocks, std::vector<double>(1, 0.0));
+  threads.forEach(blocks, [&](std::size_t bi, int) { parts[bi][0] = part(bi); });
+  threads.ranks().shareBlocks(threads.owner(), parts);
   double sum = 0.0;
-  for (double p : parts) sum += p;
+  for (const auto& p : parts) sum += p[0];
   return sum;
 }
 

@@ -11,19 +11,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "flow/steady_solver.hpp"
-#include "flow/unsteady_solver.hpp"
-#include "gustwb/turbulence_model.hpp"
-#include "mesh/block_split.hpp"
-#include "mesh/mesh_motion.hpp"
-#include "mesh/wing_c_h_grid.hpp"
 #include "parallel/block_threads.hpp"
-#include "support/test_support.hpp"
+#include "support/split_wing_case.hpp"
 
 namespace gustwb::parallel {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(BlockThreads, EveryBlockOnceTheLargestFirstToTheLeastLoadedThread) {
   // Cells 10, 70, 30, 40, 50 over 2 threads, largest first, each to the lighter thread: 70 -> 0,
@@ -77,121 +69,28 @@ TEST(BlockThreads, SumsAreAddedInBlockOrder) {
   }
 }
 
-const TurbulenceModel& baldwinLomax() {
-  static std::unique_ptr<TurbulenceModel> made;
-  if (!made) {
-    const PluginEntry& e = test::registry().find(PluginKind::Turbulence, "baldwin_lomax");
-    Diagnostics d;
-    io::YamlNode empty;
-    empty.kind = io::YamlNode::Kind::Map;
-    made = test::registry().create<TurbulenceModel>(e, test::validate(e, empty, ".", d),
-                                                    test::quietContext());
-  }
-  return *made;
-}
-
-// The swept wing of the 3D verification tests on its coarse C-H grid, split into blocks of at
-// most 3000 cells (cell counts kept a multiple of 4: three multigrid levels).
-flow::FlowSolver splitWing(bool viscous) {
-  AircraftGeometry g;
-  g.half_model = true;
-  WingStation root, tip;
-  root.chord = 1.0;
-  root.thickness = tip.thickness = 0.12;
-  tip.leading_edge = Eigen::Vector3d(1.5 * std::tan(40.0 * kDeg), 1.5, 0.0);
-  tip.chord = 0.4;
-  g.wing.stations = {root, tip};
-  mesh::WingGridSettings s;
-  s.level = 0;
-  s.cells_section = 32;
-  s.wall_spacing_fine = 5e-4;
-  const mesh::GridSet whole = mesh::wingCHGrid(g, s);
-  std::vector<flow::FlowBlock> blocks;
-  std::vector<flow::FaceKinds> kinds;
-  for (auto& p : mesh::splitBlocks(whole.blocks, 3000, 4, {true, false, true})) {
-    kinds.push_back(whole.kinds[p.parent]);
-    blocks.push_back(flow::makeFlowBlock(p.block));
-  }
-  flow::FlowSolver solver(std::move(blocks), kinds, test::fluxScheme("roe"),
-                          flow::freestream(0.84, 3.06 * kDeg), flow::Reconstruction{});
-  if (viscous) {
-    flow::ViscousSettings v;
-    v.reynolds = 1e6;
-    v.mach = 0.84;
-    solver.setViscous(v);
-    solver.setTurbulence(baldwinLomax());
-    solver.setImplicitLines(true);
-  }
-  solver.initializeFreestream();
-  return solver;
-}
-
-// Every interior and halo value of Q of every block.
-std::vector<double> state(const flow::FlowSolver& solver) {
-  std::vector<double> out;
-  for (const auto& b : solver.blocks())
-    for (const auto& v : b.Q.v) out.insert(out.end(), v.begin(), v.end());
-  return out;
-}
-
-std::vector<double> steadyRun(int threads, bool viscous, std::vector<double>& residuals) {
-  flow::FlowSolver solver = splitWing(viscous);
-  solver.setThreads(threads);
-  flow::SteadySettings s;
-  s.iterations = 6;
-  s.multigrid_levels = 3;
-  s.multigrid_cycle_index = 2;
-  s.residual_drop = 20;
-  residuals = solver.solveSteady(s).residuals;
-  return state(solver);
-}
-
 TEST(BlockThreads, SteadyMultigridCyclesGiveTheSameBitsAtAnyThreadCount) {
   for (bool viscous : {false, true}) {
     SCOPED_TRACE(viscous ? "Baldwin-Lomax, implicit lines" : "Euler");
-    std::vector<double> r1, r;
-    const std::vector<double> one = steadyRun(1, viscous, r1);
-    ASSERT_GT(splitWing(viscous).blocks().size(), 6u);
-    ASSERT_GT(r1.front(), r1.back());  // the cycles did converge the flow
+    const test::ParallelRun one = test::steadyRun(viscous, 1, Ranks::single());
+    ASSERT_GT(one.q.size(), 6u);
+    ASSERT_GT(one.norms.front(), one.norms.back());  // the cycles did converge the flow
     for (int threads : {2, 3}) {
       SCOPED_TRACE(threads);
-      EXPECT_EQ(steadyRun(threads, viscous, r), one);
-      EXPECT_EQ(r, r1);
+      const test::ParallelRun t = test::steadyRun(viscous, threads, Ranks::single());
+      EXPECT_EQ(t.q, one.q);
+      EXPECT_EQ(t.norms, one.norms);
     }
   }
 }
 
-std::vector<double> pitchingSteps(int threads) {
-  flow::FlowSolver solver = splitWing(false);
-  solver.setThreads(threads);
-  flow::SteadySettings s;
-  s.iterations = 3;
-  s.multigrid_levels = 2;
-  solver.solveSteady(s);
-  flow::UnsteadyFlow unsteady(solver, 2, 1.0);
-  std::vector<mesh::StructuredBlock> base, grids;
-  for (const auto& blk : solver.blocks()) base.push_back(blk.grid);
-  mesh::GridMotion motion(base, {}, 0.0, 1.0);
-  std::vector<double> residuals;
-  for (int n = 1; n <= 2; ++n) {
-    mesh::RigidMotion rigid;
-    rigid.centre = {0.25, 0.0, 0.0};
-    rigid.theta = 0.5 * kDeg * n;
-    motion.place(rigid, {}, grids);
-    unsteady.beginStep(0.05, 0.5);
-    unsteady.moveGrid(grids);
-    for (int p = 0; p < 2; ++p) residuals.push_back(unsteady.subiterate());
-    unsteady.endStep();
-  }
-  std::vector<double> out = state(solver);
-  out.insert(out.end(), residuals.begin(), residuals.end());
-  return out;
-}
-
 TEST(BlockThreads, TimeStepsOfAPitchingGridGiveTheSameBitsAtAnyThreadCount) {
-  const std::vector<double> one = pitchingSteps(1);
-  EXPECT_EQ(pitchingSteps(2), one);
-  EXPECT_EQ(pitchingSteps(3), one);
+  const test::ParallelRun one = test::pitchingRun(1, Ranks::single());
+  for (int threads : {2, 3}) {
+    const test::ParallelRun t = test::pitchingRun(threads, Ranks::single());
+    EXPECT_EQ(t.q, one.q);
+    EXPECT_EQ(t.norms, one.norms);
+  }
 }
 
 }  // namespace

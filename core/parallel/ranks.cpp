@@ -1,0 +1,126 @@
+#include "parallel/ranks.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <numeric>
+
+// The C interface only (Open MPI and MPICH would otherwise pull in their removed C++ bindings).
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+
+namespace gustwb::parallel {
+
+namespace {
+
+bool mpiRunning() {
+  int initialized = 0, finalized = 0;
+  MPI_Initialized(&initialized);
+  MPI_Finalized(&finalized);
+  return initialized && !finalized;
+}
+
+}  // namespace
+
+const Ranks& Ranks::world() {
+  static const Ranks world = [] {
+    if (!mpiRunning()) return Ranks(0, 1, false);
+    int rank = 0, size = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    return Ranks(rank, size, true);
+  }();
+  return world;
+}
+
+const Ranks& Ranks::single() {
+  static const Ranks one(0, 1, false);
+  return one;
+}
+
+void Ranks::shareBlocks(const std::vector<int>& owner,
+                        std::vector<std::vector<double>>& data) const {
+  if (!distributed()) return;
+  std::vector<int> counts(std::size_t(size_), 0), displacements(std::size_t(size_), 0);
+  for (std::size_t b = 0; b < data.size(); ++b)
+    counts[std::size_t(owner[b])] += int(data[b].size());
+  for (int r = 1; r < size_; ++r)
+    displacements[std::size_t(r)] = displacements[std::size_t(r - 1)] + counts[std::size_t(r - 1)];
+  std::vector<double> mine, all(std::size_t(displacements.back() + counts.back()));
+  for (std::size_t b = 0; b < data.size(); ++b)
+    if (owner[b] == rank_) mine.insert(mine.end(), data[b].begin(), data[b].end());
+  MPI_Allgatherv(mine.data(), int(mine.size()), MPI_DOUBLE, all.data(), counts.data(),
+                 displacements.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  // Each rank's section holds its blocks in block order.
+  std::vector<std::size_t> at(displacements.begin(), displacements.end());
+  for (std::size_t b = 0; b < data.size(); ++b) {
+    std::size_t& from = at[std::size_t(owner[b])];
+    std::copy_n(all.begin() + std::ptrdiff_t(from), data[b].size(), data[b].begin());
+    from += data[b].size();
+  }
+}
+
+void Ranks::exchange(const std::vector<std::vector<double>>& send,
+                     std::vector<std::vector<double>>& recv) const {
+  if (!distributed()) return;
+  std::vector<MPI_Request> requests;
+  requests.reserve(2 * std::size_t(size_));
+  for (int r = 0; r < size_; ++r) {
+    auto& in = recv[std::size_t(r)];
+    if (r == rank_ || in.empty()) continue;
+    requests.emplace_back();
+    MPI_Irecv(in.data(), int(in.size()), MPI_DOUBLE, r, 0, MPI_COMM_WORLD, &requests.back());
+  }
+  for (int r = 0; r < size_; ++r) {
+    const auto& out = send[std::size_t(r)];
+    if (r == rank_ || out.empty()) continue;
+    requests.emplace_back();
+    MPI_Isend(out.data(), int(out.size()), MPI_DOUBLE, r, 0, MPI_COMM_WORLD, &requests.back());
+  }
+  MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+}
+
+bool Ranks::any(bool flag) const {
+  if (!distributed()) return flag;
+  int mine = flag ? 1 : 0, result = 0;
+  MPI_Allreduce(&mine, &result, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  return result != 0;
+}
+
+void Ranks::abort(int status) const {
+  if (mpi_) MPI_Abort(MPI_COMM_WORLD, status);
+  std::exit(status);
+}
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+  // Started by a launcher (Open MPI's mpirun, or a PMI/PMIx one: MPICH, Slurm's srun): one rank
+  // of many. Otherwise MPI is not started at all, and the run is one rank without it.
+  const bool launched =
+      std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMI_SIZE") || std::getenv("PMIX_RANK");
+  if (!launched || mpiRunning()) return;
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+  started_ = true;
+}
+
+MpiSession::~MpiSession() {
+  if (started_ && mpiRunning()) MPI_Finalize();
+}
+
+std::vector<int> balanceBlocks(const std::vector<std::size_t>& block_cells, int parts) {
+  std::vector<int> owner(block_cells.size(), 0);
+  if (parts <= 1) return owner;
+  std::vector<std::size_t> order(block_cells.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return block_cells[a] > block_cells[b]; });
+  std::vector<std::size_t> load(std::size_t(parts), 0);
+  for (std::size_t bi : order) {
+    const auto part = std::size_t(std::min_element(load.begin(), load.end()) - load.begin());
+    load[part] += block_cells[bi];
+    owner[bi] = int(part);
+  }
+  return owner;
+}
+
+}  // namespace gustwb::parallel

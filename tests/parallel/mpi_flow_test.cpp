@@ -1,0 +1,55 @@
+// The flow solver over MPI ranks (issue 18; DESIGN.md, Parallel), run by ctest under
+// `mpirun -np N` for N = 1 .. 4: every rank computes the case alone (one rank, one thread) and
+// distributed over the run's ranks (and, again, with two threads a rank), and the blocks it owns
+// must hold the same bits as its serial copy, the norms every rank sees the serial norms. A rank
+// whose check fails fails mpirun.
+#include <gtest/gtest.h>
+
+#include "parallel/ranks.hpp"
+#include "support/split_wing_case.hpp"
+
+namespace gustwb::parallel {
+namespace {
+
+void expectOwnedBlocksEqual(const test::ParallelRun& distributed, const test::ParallelRun& alone) {
+  ASSERT_EQ(distributed.q.size(), alone.q.size());
+  std::size_t owned = 0;
+  for (std::size_t bi = 0; bi < alone.q.size(); ++bi) {
+    if (distributed.q[bi].empty()) continue;
+    ++owned;
+    EXPECT_EQ(distributed.q[bi], alone.q[bi])
+        << "block " << bi << " on rank " << Ranks::world().rank();
+  }
+  EXPECT_GT(owned, 0u);  // every rank owns some of the blocks
+  EXPECT_EQ(distributed.norms, alone.norms);
+}
+
+TEST(MpiFlow, SteadyMultigridCyclesGiveTheSerialBitsOnEveryRank) {
+  for (bool viscous : {false, true}) {
+    SCOPED_TRACE(viscous ? "Baldwin-Lomax, implicit lines" : "Euler");
+    const test::ParallelRun alone = test::steadyRun(viscous, 1, Ranks::single());
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE(threads);
+      expectOwnedBlocksEqual(test::steadyRun(viscous, threads, Ranks::world()), alone);
+    }
+  }
+}
+
+TEST(MpiFlow, TimeStepsOfAPitchingGridGiveTheSerialBitsOnEveryRank) {
+  const test::ParallelRun alone = test::pitchingRun(1, Ranks::single());
+  expectOwnedBlocksEqual(test::pitchingRun(1, Ranks::world()), alone);
+}
+
+}  // namespace
+}  // namespace gustwb::parallel
+
+int main(int argc, char** argv) {
+  gustwb::parallel::MpiSession mpi(argc, argv);
+  ::testing::InitGoogleTest(&argc, argv);
+  // Only rank 0 prints the progress; every rank prints its failures.
+  if (gustwb::parallel::Ranks::world().rank() != 0) {
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  return RUN_ALL_TESTS();
+}
