@@ -534,19 +534,28 @@ foreach(np IN ITEMS 1 2 3 4)
                    $<TARGET_FILE:mpi_flow_tests>)
   # Open MPI refuses root unless told (CI runs as root).
   set_tests_properties(parallel.mpi_flow.np${np} PROPERTIES
-    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 endforeach()
-# Threads over blocks (issue 18): the 3D coupled runs split into 8 blocks give the same bytes at
-# 1, 2 and 3 threads (history, checkpoint, cruise, fields), and resumed at 2 threads from 1.
+# Threads and ranks over blocks (issue 18): the 3D coupled runs split into 8 blocks give the same
+# bytes at 1, 2 and 3 threads and under mpirun at 1 to 4 ranks (history, checkpoint, cruise,
+# fields), and resumed at another count.
 foreach(wf IN ITEMS wing_gust_3d wing_gust_3d_flexible)
-  add_test(NAME parallel.threads_same_bits.${wf}
-           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/threads_same_bits.sh $<TARGET_FILE:gustwb>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/coupled/${wf}.yaml
-                   ${CMAKE_CURRENT_BINARY_DIR}/runs/threads_same_bits_${wf}
-                   --set aerodynamics.grid.max_block_cells=4000)
-  set_tests_properties(parallel.threads_same_bits.${wf} PROPERTIES
-    PASS_REGULAR_EXPRESSION "the same bytes at 1, 2 and 3 threads, and resumed at 2 from 1")
+  foreach(mode IN ITEMS threads ranks)
+    add_test(NAME parallel.${mode}_same_bits.${wf}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/same_bits.sh $<TARGET_FILE:gustwb>
+                     ${CMAKE_CURRENT_SOURCE_DIR}/coupled/${wf}.yaml
+                     ${CMAKE_CURRENT_BINARY_DIR}/runs/${mode}_same_bits_${wf} ${mode}
+                     --set aerodynamics.grid.max_block_cells=4000)
+    set_tests_properties(parallel.${mode}_same_bits.${wf} PROPERTIES
+      PASS_REGULAR_EXPRESSION "the same bytes at [0-9 ]+ ${mode}, and resumed at")
+  endforeach()
 endforeach()
+add_test(NAME parallel.mpi_faults
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/mpi_faults.sh $<TARGET_FILE:gustwb>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupled/wing_gust_3d.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/mpi_faults)
+set_tests_properties(parallel.mpi_faults PROPERTIES
+  PASS_REGULAR_EXPRESSION "by SIGTERM and resumed at 3 ranks to the serial history; a killed rank and a diverged flow end mpirun")
 add_test(NAME cli.plugins_lists_every_plugin COMMAND gustwb plugins)
 set_tests_properties(cli.plugins_lists_every_plugin PROPERTIES
   PASS_REGULAR_EXPRESSION "flux \\(3\\):.*hlle.*hllew.*roe.*gust \\(7\\):.*cs25_discrete.*gust_file.*harmonic.*indicial_step.*one_minus_cosine.*sharp_edged.*von_karman.*structure \\(4\\):.*modal.*plate.*rigid_plunge.*rigid_plunge_pitch")

@@ -409,7 +409,9 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   steady_.multigrid_start = p.integer("multigrid_start");
   steady_.freeze_eddy_viscosity = p.integer("freeze_eddy_viscosity");
   solver_->setImplicitLines(p.string("implicit_lines") == "wall_normal");
-  solver_->setThreads(context.threads);
+  // Under mpirun the blocks are spread over the ranks (parallel/ranks.hpp), each rank's over its
+  // threads.
+  solver_->setParallel(context.threads, parallel::Ranks::world());
   pseudo_cfl_ = p.real("subiteration_cfl");
   frozen_flow_ = p.boolean("frozen_flow");
   if (p.has("initial_solution")) {
@@ -510,12 +512,40 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   logThreads();
 }
 
+void CfdModel::shareFields() const {
+  solver_->shareState(moves_);
+  if (unsteady_ && unsteady_->moving()) unsteady_->shareGrids();
+}
+
 void CfdModel::logThreads() const {
   const parallel::BlockThreads& t = solver_->threads();
+  const parallel::Ranks& ranks = t.ranks();
+  if (ranks.distributed()) {
+    // The cells of each rank: the busiest sets the pace.
+    std::vector<std::size_t> cells(std::size_t(ranks.size()), 0), blocks(cells.size(), 0);
+    for (std::size_t bi = 0; bi < solver_->blocks().size(); ++bi) {
+      const auto& b = solver_->blocks()[bi];
+      cells[std::size_t(t.owner()[bi])] += std::size_t(b.cells[0] * b.cells[1] * b.cells[2]);
+      ++blocks[std::size_t(t.owner()[bi])];
+    }
+    std::vector<std::string> shares;
+    for (std::size_t r = 0; r < cells.size(); ++r)
+      shares.push_back(fmt::format("{}: {} blocks {} cells", r, blocks[r], cells[r]));
+    const std::size_t most = *std::max_element(cells.begin(), cells.end());
+    context_.log->info("ranks: {} ({}); the busiest has {:.1f} % of the cells, the balance {:.3f}",
+                       ranks.size(), fmt::join(shares, ", "),
+                       100.0 * double(most) / double(solver_->cells()),
+                       double(solver_->cells()) / (double(most) * ranks.size()));
+    if (solver_->blocks().size() < std::size_t(ranks.size()))
+      throw Error(fmt::format(
+          "{} ranks for {} blocks: a rank without blocks has nothing to do; split the grid "
+          "(aerodynamics.grid.max_block_cells) or run fewer ranks",
+          ranks.size(), solver_->blocks().size()));
+  }
   if (t.threads() <= 1) return;
   // Each thread's share of the cells: the slowest sets the pace.
   std::vector<std::string> shares;
-  std::size_t most = 0;
+  std::size_t most = 0, total = 0, blocks_here = 0;
   for (const auto& blocks : t.blocksOfSlot()) {
     std::size_t cells = 0;
     for (std::size_t bi : blocks) {
@@ -523,16 +553,18 @@ void CfdModel::logThreads() const {
       cells += std::size_t(b.cells[0] * b.cells[1] * b.cells[2]);
     }
     most = std::max(most, cells);
+    total += cells;
+    blocks_here += blocks.size();
     shares.push_back(fmt::format("{} blocks {} cells", blocks.size(), cells));
   }
-  context_.log->info("threads: {} ({}); the busiest has {:.1f} % of the cells, the balance {:.3f}",
-                     t.threads(), fmt::join(shares, ", "),
-                     100.0 * double(most) / double(solver_->cells()),
-                     double(solver_->cells()) / (double(most) * t.threads()));
-  if (solver_->blocks().size() < std::size_t(t.threads()))
+  context_.log->info(
+      "threads{}: {} ({}); the busiest has {:.1f} % of the cells, the balance {:.3f}",
+      ranks.distributed() ? " of rank 0" : "", t.threads(), fmt::join(shares, ", "),
+      100.0 * double(most) / double(total), double(total) / (double(most) * t.threads()));
+  if (blocks_here < std::size_t(t.threads()))
     context_.log->warn(
         "threads: {} threads for {} blocks leave {} idle: split the grid (grid.max_block_cells)",
-        t.threads(), solver_->blocks().size(), std::size_t(t.threads()) - solver_->blocks().size());
+        t.threads(), blocks_here, std::size_t(t.threads()) - blocks_here);
 }
 
 CfdModel::~CfdModel() = default;
@@ -705,6 +737,7 @@ void CfdModel::initialize() {
     steadyCruise();
   }
   holdCruiseCirculation();
+  solver_->shareState(false);  // the cruise's files read every block
   if (!context_.output_dir.empty())
     io::writeFlowSolution(context_.output_dir / "cruise.flow", solver_->blocks(), flowCondition());
   finishCruise();
@@ -1045,6 +1078,7 @@ std::string CfdModel::saveState() const {
   if (unsteady_) {
     unsteady_->save(out);
   } else {
+    solver_->shareState(false);
     out.put<std::uint64_t>(solver_->blocks().size());
     for (const auto& b : solver_->blocks())
       for (const auto& v : b.Q.v) out.putDoubles(v);

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -18,6 +19,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "aero/cfd_model.hpp"
 #include "case/resume_compatibility.hpp"
 #include "case/workflow.hpp"
 #include "coupling/coupled_run.hpp"
@@ -29,6 +31,7 @@
 #include "io/checkpoint.hpp"
 #include "io/run_directory.hpp"
 #include "io/write_error.hpp"
+#include "parallel/ranks.hpp"
 #include "params/suggest.hpp"
 #include "plugin/registry.hpp"
 #include "render/run_renderer.hpp"
@@ -118,15 +121,63 @@ void prattWalkerCheck(const Workflow& wf, const CaseModels& models,
 
 }  // namespace
 
+namespace {
+
+// Under mpirun, a rank but the first writes into a directory of its own, removed at the end:
+// every rank runs the same steps (the collective ones among them in the same order), and only
+// rank 0's files are the run's.
+struct RankScratch {
+  std::filesystem::path path;
+  explicit RankScratch(int rank) {
+    if (rank == 0) return;
+    path = std::filesystem::temp_directory_path() /
+           fmt::format("gustwb-rank{}-{}", rank, static_cast<long>(::getpid()));
+    std::filesystem::create_directories(path);
+  }
+  ~RankScratch() {
+    std::error_code ignored;
+    if (!path.empty()) std::filesystem::remove_all(path, ignored);
+  }
+  RankScratch(const RankScratch&) = delete;
+  RankScratch& operator=(const RankScratch&) = delete;
+};
+
+int runOnThisRank(const RunOptions& options);
+
+}  // namespace
+
 int run(const RunOptions& options) {
+  const parallel::Ranks& ranks = parallel::Ranks::world();
+  const int status = runOnThisRank(options);
+  // An error on one rank stops all of them (they may be waiting for its messages): mpirun ends
+  // with its status, never hangs.
+  if (ranks.distributed() && status != kExitOk && status != kExitSignal) ranks.abort(status);
+  return status;
+}
+
+namespace {
+
+int runOnThisRank(const RunOptions& options) {
+  const parallel::Ranks& ranks = parallel::Ranks::world();
+  const bool root = ranks.rank() == 0;
   try {
     PluginRegistry registry;
     registry.addBuiltins();
     Workflow wf = loadWorkflow(options.workflow, registry, options.overrides);
-    if (wf.sweep.present && !options.sweep_case) return runSweep(options, wf, registry);
+    if (wf.sweep.present && !options.sweep_case) {
+      if (ranks.distributed())
+        throw Error(fmt::format(
+            "{}: a sweep does not run under mpirun yet (its cases one after the other on {} "
+            "ranks); run it as one process, with parallel.threads for its blocks, or run its "
+            "cases under mpirun one by one",
+            wf.file.string(), ranks.size()));
+      return runSweep(options, wf, registry);
+    }
     wf.sweep.present = false;  // a case of a sweep is one run
     const std::string resolved = resolvedYaml(wf);
     RunLog run_log;
+    if (!root) run_log.quietRank(ranks.rank());
+    const RankScratch scratch(ranks.rank());
     std::optional<io::Checkpoint> resume;
     std::filesystem::path dir;
     if (options.resume) {
@@ -145,15 +196,24 @@ int run(const RunOptions& options) {
         throw Error(fmt::format("--resume {}: no valid checkpoint of this workflow in {}/{}",
                                 dir.string(), dir.string(), io::kCheckpointFolder));
     }
+    if (!root && resume) {
+      // The run's tables so far, which a resumed history continues.
+      for (const auto& e : std::filesystem::directory_iterator(dir))
+        if (e.is_regular_file() && e.path().extension() == ".csv")
+          std::filesystem::copy_file(e.path(), scratch.path / e.path().filename());
+    }
     const std::filesystem::path planned =
-        resume ? dir
-               : std::filesystem::absolute(
-                     options.output.value_or(std::filesystem::path("runs") / wf.case_name));
+        !root    ? scratch.path
+        : resume ? dir
+                 : std::filesystem::absolute(
+                       options.output.value_or(std::filesystem::path("runs") / wf.case_name));
     RunDirectoryLock lock;
     std::vector<std::string> kept;
-    if (resume) lock = RunDirectoryLock(dir);  // not into a run that is still going
+    if (resume && root) lock = RunDirectoryLock(dir);  // not into a run that is still going
     CaseModels models = buildModels(wf, registry, run_log.log, planned);
-    if (!resume) {
+    if (!root) {
+      dir = scratch.path;
+    } else if (!resume) {
       PreparedRunDirectory prepared = prepareRunDirectory(planned, options.force);
       dir = prepared.path;
       lock = std::move(prepared.lock);
@@ -165,7 +225,7 @@ int run(const RunOptions& options) {
       // A resume that goes on further or writes otherwise: the run directory says so.
       io::writeFileAtomically(dir / kResolvedWorkflowFile, resolved, "the resolved workflow");
     }
-    run_log.addFile(dir / kLogFile, !resume);
+    if (root) run_log.addFile(dir / kLogFile, !resume);
     const auto& log = run_log.log;
     if (resume) log->info("==================== resumed ====================");
     log->info("gustwb {} case '{}' from {}", "0.1.0", wf.case_name, wf.file.string());
@@ -182,15 +242,21 @@ int run(const RunOptions& options) {
                 e.file);
     }
     g_stop = false;
-    g_log_fd = ::open((dir / kLogFile).c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (root) g_log_fd = ::open((dir / kLogFile).c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
     std::signal(SIGHUP, onStopSignal);
-    render::RunRenderer renderer(wf, dir, log,
-                                 resume ? std::optional<long long>(resume->step) : std::nullopt);
-    if (!resume && models.structure) renderer.drawModes(wf, *models.structure);
+    // The renderer is rank 0's; every rank takes part in gathering a field output's blocks.
+    std::optional<render::RunRenderer> renderer;
+    if (root)
+      renderer.emplace(wf, dir, log,
+                       resume ? std::optional<long long>(resume->step) : std::nullopt);
+    if (!resume && models.structure && renderer) renderer->drawModes(wf, *models.structure);
     RunControl control;
-    control.on_fields = [&renderer](const OutputFrame& frame) { renderer.onFields(frame); };
+    control.on_fields = [&renderer](const OutputFrame& frame) {
+      if (const auto* cfd = dynamic_cast<const CfdModel*>(frame.aerodynamics)) cfd->shareFields();
+      if (renderer) renderer->onFields(frame);
+    };
     control.resume = resume ? &*resume : nullptr;
     control.stop = &g_stop;
     control.workflow_hash = pastHash(resolved);
@@ -221,6 +287,7 @@ int run(const RunOptions& options) {
         // The run had started: what stops it now is the numerics (a diverged flow, a force
         // that is not finite) or the disk, not the input. Keep it in the log too.
         for (const auto& d : e.diagnostics()) log->error("{}", d);
+        if (!root) return kExitStopped;  // rank 0 keeps the run directory and says so
         log->error("the run stopped; what it wrote so far is in {}", dir.string());
         const auto kept = io::newestCheckpoint(dir, pastHash(resolved), [](auto&&, auto&&) {});
         if (kept && how.checkpoints)
@@ -237,6 +304,15 @@ int run(const RunOptions& options) {
       }
       log->info("done: {} steps in {:.3f} s; peak dn = {:.5g} g at t = {:.4g} c/V", summary.steps,
                 summary.wall_seconds, summary.peak_dn, summary.peak_dn_time);
+      if (ranks.distributed() && suffix.empty()) {
+        // Per rank: the seconds in halo messages and in shared block data (loads, norms, outputs),
+        // waiting for the slowest included, since the run began.
+        const auto halo = ranks.gather(ranks.haloSeconds());
+        const auto shared = ranks.gather(ranks.sharedSeconds());
+        for (int r = 0; r < ranks.size(); ++r)
+          log->info("rank {}: {:.3f} s in halo messages, {:.3f} s in shared block data", r,
+                    halo[std::size_t(r)], shared[std::size_t(r)]);
+      }
       ladder.emplace_back(suffix.empty() ? wf.aerodynamics.entry->name : suffix, summary);
       log->info("wrote {}", history.string());
       return kExitOk;
@@ -275,8 +351,10 @@ int run(const RunOptions& options) {
       log->info("wrote {} and {}", (dir / "turbulence.csv").string(),
                 (dir / "spectra.csv").string());
     }
-    renderer.drawPlots(render::runLabel(wf));
-    renderer.report();
+    if (renderer) {
+      renderer->drawPlots(render::runLabel(wf));
+      renderer->report();
+    }
     return kExitOk;
   } catch (const io::WriteError& e) {
     printError(e);
@@ -286,6 +364,8 @@ int run(const RunOptions& options) {
     return kExitBadInput;
   }
 }
+
+}  // namespace
 
 int render(const RenderOptions& options) {
   try {

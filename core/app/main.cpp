@@ -1,6 +1,7 @@
 // gustwb: the command line (CLI11).
 //
 //   gustwb run FILE [--output RUN_DIR] [--force] [--resume RUN_DIR] [--set PATH=VALUE ...]
+//   mpirun -np N gustwb run FILE ...   (the blocks over N ranks; the same files)
 //   gustwb render RUN_DIR [--camera top|side|front|isometric] [--deformation-scale K]
 //                 [--plots-only]
 //   gustwb check FILE [--set PATH=VALUE ...]
@@ -12,8 +13,11 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.hpp"
+#include "parallel/ranks.hpp"
 
 int main(int argc, char** argv) {
+  // Under mpirun (or another MPI launcher) every rank runs this program: MPI for its lifetime.
+  gustwb::parallel::MpiSession mpi(argc, argv);
   CLI::App cli{"gustwb: time-domain gust response of rigid and flexible aircraft"};
   cli.require_subcommand(1);
   cli.set_version_flag("--version", gustwb::app::versionText());

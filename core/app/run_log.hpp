@@ -27,6 +27,13 @@ struct RunLog {
     log->set_level(spdlog::level::debug);
     log->flush_on(spdlog::level::info);
   }
+  // A rank but the first of an MPI run: only its errors reach the console, marked with the rank
+  // (rank 0 writes the log).
+  void quietRank(int rank) {
+    auto& console = sinks->sinks().front();
+    console->set_level(spdlog::level::err);
+    console->set_pattern("%^%l%$ rank " + std::to_string(rank) + ": %v");
+  }
   // truncate: a new run's log; a resumed run appends to the first part's.
   void addFile(const std::filesystem::path& file, bool truncate = true) {
     auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), truncate);

@@ -12,6 +12,7 @@
 #include "io/history_table.hpp"
 #include "io/history_writer.hpp"
 #include "io/run_directory.hpp"
+#include "parallel/ranks.hpp"
 
 namespace gustwb {
 
@@ -231,8 +232,12 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
   };
 
   RunSummary summary_out;
+  // Under mpirun every rank makes the checkpoint (the flow's state is gathered from the blocks'
+  // owners) and rank 0 writes it.
+  const parallel::Ranks& ranks = parallel::Ranks::world();
   auto checkpoint = [&](const char* why) {
     io::Checkpoint c = loop.save();
+    if (ranks.rank() != 0) return;
     c.workflow_hash = control.workflow_hash;
     const auto t0 = std::chrono::steady_clock::now();
     summary_out.last_checkpoint = io::writeCheckpoint(run_dir, c, wf.output.checkpoints_kept);
@@ -283,7 +288,8 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
     const bool last = n == wf.time.steps;
     if (n % wf.output.history_every == 0 || last) history.write(record());
     if (last || (wf.output.fields_every > 0 && n % wf.output.fields_every == 0)) fields();
-    const bool stop = control.stop && control.stop->load();
+    // Every rank stops after the same step: a signal seen by any of them.
+    const bool stop = ranks.any(control.stop && control.stop->load());
     if (control.checkpoints &&
         (last || stop || (wf.output.checkpoint_every > 0 && n % wf.output.checkpoint_every == 0)))
       checkpoint(stop ? "stopped by a signal" : last ? "the end" : "due");

@@ -111,6 +111,9 @@ class Boundaries {
 
   const std::vector<std::array<FaceBoundary, 6>>& faces() const { return faces_; }
   std::size_t interfaceCells() const { return copies_.size() / kHalo; }
+  // The rank of each block and the ranks (empty owner: one rank holds every block).
+  const std::vector<int>& owner() const { return owner_; }
+  const parallel::Ranks& ranks() const { return ranks_ ? *ranks_ : parallel::Ranks::single(); }
   // Every interface halo cell and its donor, in the order of their target blocks.
   const std::vector<HaloCopy>& copies() const { return copies_; }
 

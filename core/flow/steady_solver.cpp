@@ -188,23 +188,79 @@ double FlowSolver::residualNorm() const {
 }
 
 ResidualPeak FlowSolver::residualPeak() const {
-  ResidualPeak peak;
-  for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+  // Each block's peak by its owner (value, cell, centre), shared; the largest in block order.
+  std::vector<std::vector<double>> peaks(blocks_.size(), std::vector<double>(7, 0.0));
+  threads_.forEach(blocks_.size(), [&](std::size_t bi, int) {
     const FlowBlock& b = blocks_[bi];
+    double value = 0.0;
+    std::array<long, 3> cell{0, 0, 0};
     for (long k = 0; k < b.cells[2]; ++k)
       for (long j = 0; j < b.cells[1]; ++j)
         for (long i = 0; i < b.cells[0]; ++i) {
           const double r = std::abs(b.R.v[0][std::size_t(b.index(i, j, k))] / b.volume(i, j, k));
-          if (!(r > peak.value)) continue;
-          peak.value = r;
-          peak.block = bi;
-          peak.cell = {i, j, k};
+          if (!(r > value)) continue;
+          value = r;
+          cell = {i, j, k};
         }
+    const Eigen::Vector3d x =
+        mesh::cellCentre(b.grid, std::size_t(cell[0]), std::size_t(cell[1]), std::size_t(cell[2]));
+    peaks[bi] = {value, double(cell[0]), double(cell[1]), double(cell[2]), x.x(), x.y(), x.z()};
+  });
+  threads_.ranks().shareBlocks(threads_.owner(), peaks);
+  ResidualPeak peak;
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+    const auto& p = peaks[bi];
+    if (bi > 0 && !(p[0] > peak.value)) continue;
+    peak.value = p[0];
+    peak.block = bi;
+    peak.cell = {long(p[1]), long(p[2]), long(p[3])};
+    peak.centre = Eigen::Vector3d(p[4], p[5], p[6]);
   }
-  if (blocks_.empty()) return peak;
-  peak.centre = mesh::cellCentre(blocks_[peak.block].grid, std::size_t(peak.cell[0]),
-                                 std::size_t(peak.cell[1]), std::size_t(peak.cell[2]));
   return peak;
+}
+
+void FlowSolver::shareState(bool grids) {
+  const parallel::Ranks& ranks = threads_.ranks();
+  if (!ranks.distributed()) return;
+  // Q and W of every cell, mu_t where the flow has a turbulence model, the grid's points.
+  const bool mu_t = eddy_.has_value();
+  std::vector<std::vector<double>> data(blocks_.size());
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+    const FlowBlock& b = blocks_[bi];
+    const std::size_t n = b.size(), points = b.grid.pointCount();
+    data[bi].assign(2 * kVars * n + (mu_t ? n : 0) + (grids ? 3 * points : 0), 0.0);
+    if (!threads_.owns(bi)) continue;
+    double* out = data[bi].data();
+    for (const Field* f : {&b.Q, &b.W})
+      for (const auto& v : f->v) out = std::copy(v.begin(), v.end(), out);
+    if (mu_t) out = std::copy(b.mu_t.begin(), b.mu_t.end(), out);
+    if (grids)
+      for (const auto* x : {&b.grid.x, &b.grid.y, &b.grid.z})
+        out = std::copy(x->begin(), x->end(), out);
+  }
+  ranks.shareBlocks(threads_.owner(), data);
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
+    if (threads_.owns(bi)) continue;
+    FlowBlock& b = blocks_[bi];
+    const std::size_t n = b.size(), points = b.grid.pointCount();
+    const double* in = data[bi].data();
+    for (Field* f : {&b.Q, &b.W})
+      for (auto& v : f->v) {
+        std::copy_n(in, n, v.begin());
+        in += n;
+      }
+    if (mu_t) {
+      b.mu_t.assign(in, in + n);
+      in += n;
+    }
+    if (grids) {
+      for (auto* x : {&b.grid.x, &b.grid.y, &b.grid.z}) {
+        std::copy_n(in, points, x->begin());
+        in += points;
+      }
+      b.metrics = mesh::computeMetrics(b.grid);
+    }
+  }
 }
 
 void FlowSolver::relax(double cfl, double omega) {

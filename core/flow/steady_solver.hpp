@@ -62,7 +62,7 @@ class FlowSolver {
   void evaluateResidual();
   // ... the RMS of R_rho / V over the interior cells ...
   double residualNorm() const;
-  // ... the cell with the largest |R_rho / V| ...
+  // ... the cell with the largest |R_rho / V| (collective when distributed) ...
   ResidualPeak residualPeak() const;
   // ... and the LU-SGS update of Q and W from the current R.
   void relax(double cfl, double omega);
@@ -94,6 +94,10 @@ class FlowSolver {
   void setParallel(int threads, const parallel::Ranks& ranks = parallel::Ranks::single(),
                    std::vector<int> owner = {});
   void setThreads(int threads) { setParallel(threads, threads_.ranks(), threads_.owner()); }
+  // Every block's state (Q, W, mu_t; with `grids` the points and metrics too) from its owner to
+  // every rank, for what reads the whole field (outputs, checkpoints, section cuts). Collective;
+  // nothing on one rank.
+  void shareState(bool grids);
   const parallel::BlockThreads& threads() const { return threads_; }
   // The eddy viscosity of a turbulence model (after setViscous; the model outlives the solver),
   // updated at every residual evaluation.

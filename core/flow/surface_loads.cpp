@@ -1,5 +1,7 @@
 #include "flow/surface_loads.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Geometry>
@@ -14,45 +16,103 @@ struct WallFace {
   std::string patch;  // "block/face"
   int face;           // block face and face cell
   long a, c;
-  Eigen::Vector3d centre;  // [c]
-  Eigen::Vector3d s_out;   // out of the flow, into the body [c^2]
-  std::size_t cell;        // the wall cell's index in its block
-  const FlowBlock* block;
+  Eigen::Vector3d centre;    // [c]
+  Eigen::Vector3d s_out;     // out of the flow, into the body [c^2]
+  std::array<double, 5> w;   // the wall cell's primitive state
+  Eigen::Vector3d friction;  // the viscous force on the face (zero without viscous settings)
   std::size_t block_index;
 };
 
+// One wall face as its block's owner sees it: 3 + 3 + 5 + 3 doubles.
+constexpr std::size_t kWallFaceDoubles = 14;
+
+template <class Visit>
+void forEachWallFaceOf(const FlowBlock& b, std::size_t bi, const Boundaries& boundaries,
+                       const ViscousSettings* viscous, Visit&& visit) {
+  for (const FaceBoundary& fb : boundaries.faces()[bi])
+    for (long c = 0; c < fb.extent[1]; ++c)
+      for (long a = 0; a < fb.extent[0]; ++a) {
+        if (fb.kind[std::size_t(a + fb.extent[0] * c)] != BoundaryKind::SlipWall) continue;
+        const auto cell = faceCell(b, fb.face, a, c, 1);
+        const auto m = std::size_t(b.index(cell[0], cell[1], cell[2]));
+        const auto& W = b.W.v;
+        // The face centre is the mean of its corners (a cell-centred grid has no wall point).
+        visit(WallFace{
+            b.name + "/" + kFaceNames[fb.face],
+            fb.face,
+            a,
+            c,
+            boundaryFaceCentre(b, fb.face, a, c),
+            outwardArea(b, fb.face, a, c),
+            {W[0][m], W[1][m], W[2][m], W[3][m], W[4][m]},
+            viscous ? wallViscousForce(b, fb.face, a, c, *viscous) : Eigen::Vector3d::Zero(),
+            bi});
+      }
+}
+
+// Every wall face in block order. On a distributed solver (boundaries.owner() not empty) each
+// block's faces are evaluated by its owner and shared, so every rank visits the same faces with
+// the same values (collective: every rank must call it).
 template <class Visit>
 void forEachWallFace(const std::vector<FlowBlock>& blocks, const Boundaries& boundaries,
-                     Visit&& visit) {
+                     const ViscousSettings* viscous, Visit&& visit) {
+  if (boundaries.owner().empty()) {
+    for (std::size_t bi = 0; bi < blocks.size(); ++bi)
+      forEachWallFaceOf(blocks[bi], bi, boundaries, viscous, visit);
+    return;
+  }
+  const parallel::Ranks& ranks = boundaries.ranks();
+  std::vector<std::vector<double>> shared(blocks.size());
+  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+    std::size_t walls = 0;
+    for (const FaceBoundary& fb : boundaries.faces()[bi])
+      walls += std::size_t(std::count(fb.kind.begin(), fb.kind.end(), BoundaryKind::SlipWall));
+    shared[bi].assign(kWallFaceDoubles * walls, 0.0);
+    if (boundaries.owner()[bi] != ranks.rank()) continue;
+    double* out = shared[bi].data();
+    forEachWallFaceOf(blocks[bi], bi, boundaries, viscous, [&](const WallFace& w) {
+      for (int d = 0; d < 3; ++d) {
+        out[d] = w.centre[d];
+        out[3 + d] = w.s_out[d];
+        out[11 + d] = w.friction[d];
+      }
+      for (int v = 0; v < 5; ++v) out[6 + v] = w.w[std::size_t(v)];
+      out += kWallFaceDoubles;
+    });
+  }
+  ranks.shareBlocks(boundaries.owner(), shared);
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
     const FlowBlock& b = blocks[bi];
+    const double* in = shared[bi].data();
     for (const FaceBoundary& fb : boundaries.faces()[bi])
       for (long c = 0; c < fb.extent[1]; ++c)
         for (long a = 0; a < fb.extent[0]; ++a) {
           if (fb.kind[std::size_t(a + fb.extent[0] * c)] != BoundaryKind::SlipWall) continue;
-          const auto cell = faceCell(b, fb.face, a, c, 1);
-          // The face centre is the mean of its corners (a cell-centred grid has no wall point).
-          visit(WallFace{b.name + "/" + kFaceNames[fb.face], fb.face, a, c,
-                         boundaryFaceCentre(b, fb.face, a, c), outwardArea(b, fb.face, a, c),
-                         std::size_t(b.index(cell[0], cell[1], cell[2])), &b, bi});
+          visit(WallFace{b.name + "/" + kFaceNames[fb.face],
+                         fb.face,
+                         a,
+                         c,
+                         Eigen::Vector3d(in[0], in[1], in[2]),
+                         Eigen::Vector3d(in[3], in[4], in[5]),
+                         {in[6], in[7], in[8], in[9], in[10]},
+                         Eigen::Vector3d(in[11], in[12], in[13]),
+                         bi});
+          in += kWallFaceDoubles;
         }
   }
 }
 
 // The force of the flow on one wall face: pressure, and friction when viscous.
-Eigen::Vector3d faceForce(const WallFace& w, double p_inf, const ViscousSettings* viscous) {
-  Eigen::Vector3d f = (w.block->W.v[4][w.cell] - p_inf) * w.s_out;
-  if (viscous) f += wallViscousForce(*w.block, w.face, w.a, w.c, *viscous);
-  return f;
+Eigen::Vector3d faceForce(const WallFace& w, double p_inf) {
+  return (w.w[4] - p_inf) * w.s_out + w.friction;
 }
 
 // Force and moment of wall faces, then coefficients.
 struct Accumulated {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   Eigen::Vector3d moment = Eigen::Vector3d::Zero();  // sum of r x f
-  void add(const WallFace& w, double p_inf, const Eigen::Vector3d& moment_point,
-           const ViscousSettings* viscous) {
-    const Eigen::Vector3d f = faceForce(w, p_inf, viscous);
+  void add(const WallFace& w, double p_inf, const Eigen::Vector3d& moment_point) {
+    const Eigen::Vector3d f = faceForce(w, p_inf);
     force += f;
     moment += (w.centre - moment_point).cross(f);
   }
@@ -79,8 +139,8 @@ Coefficients wallCoefficients(const std::vector<FlowBlock>& blocks, const Bounda
                               const Freestream& inf, double alpha_rad, double reference_area,
                               const Eigen::Vector3d& moment_point, const ViscousSettings* viscous) {
   Accumulated total;
-  forEachWallFace(blocks, boundaries,
-                  [&](const WallFace& w) { total.add(w, inf.p, moment_point, viscous); });
+  forEachWallFace(blocks, boundaries, viscous,
+                  [&](const WallFace& w) { total.add(w, inf.p, moment_point); });
   return total.coefficients(alpha_rad, reference_area);
 }
 
@@ -90,10 +150,10 @@ std::vector<PatchLoads> wallCoefficientsByPatch(const std::vector<FlowBlock>& bl
                                                 const Eigen::Vector3d& moment_point,
                                                 const ViscousSettings* viscous) {
   std::vector<std::pair<std::string, Accumulated>> patches;
-  forEachWallFace(blocks, boundaries, [&](const WallFace& w) {
+  forEachWallFace(blocks, boundaries, viscous, [&](const WallFace& w) {
     if (patches.empty() || patches.back().first != w.patch)
       patches.emplace_back(w.patch, Accumulated{});
-    patches.back().second.add(w, inf.p, moment_point, viscous);
+    patches.back().second.add(w, inf.p, moment_point);
   });
   std::vector<PatchLoads> out;
   for (const auto& [name, a] : patches)
@@ -105,8 +165,8 @@ std::vector<WallForce> wallForces(const std::vector<FlowBlock>& blocks,
                                   const Boundaries& boundaries, const Freestream& inf,
                                   const ViscousSettings* viscous) {
   std::vector<WallForce> out;
-  forEachWallFace(blocks, boundaries, [&](const WallFace& w) {
-    out.push_back({w.centre, faceForce(w, inf.p, viscous), w.block_index, w.face});
+  forEachWallFace(blocks, boundaries, viscous, [&](const WallFace& w) {
+    out.push_back({w.centre, faceForce(w, inf.p), w.block_index, w.face});
   });
   return out;
 }
@@ -114,12 +174,11 @@ std::vector<WallForce> wallForces(const std::vector<FlowBlock>& blocks,
 std::vector<SurfacePoint> wallPressure(const std::vector<FlowBlock>& blocks,
                                        const Boundaries& boundaries, const Freestream& inf) {
   std::vector<SurfacePoint> out;
-  forEachWallFace(blocks, boundaries, [&](const WallFace& w) {
-    const auto& W = w.block->W.v;
-    const std::size_t m = w.cell;
-    const double speed = std::sqrt(W[1][m] * W[1][m] + W[2][m] * W[2][m] + W[3][m] * W[3][m]);
-    const double a = std::sqrt(inf.gamma * W[4][m] / W[0][m]);
-    out.push_back({w.centre, (W[4][m] - inf.p) / 0.5, speed / a, -w.s_out.z() >= 0.0 ? 1 : -1});
+  forEachWallFace(blocks, boundaries, nullptr, [&](const WallFace& w) {
+    const auto& W = w.w;
+    const double speed = std::sqrt(W[1] * W[1] + W[2] * W[2] + W[3] * W[3]);
+    const double a = std::sqrt(inf.gamma * W[4] / W[0]);
+    out.push_back({w.centre, (W[4] - inf.p) / 0.5, speed / a, -w.s_out.z() >= 0.0 ? 1 : -1});
   });
   return out;
 }
@@ -128,9 +187,8 @@ std::vector<WallFriction> skinFriction(const std::vector<FlowBlock>& blocks,
                                        const Boundaries& boundaries,
                                        const ViscousSettings& settings) {
   std::vector<WallFriction> out;
-  forEachWallFace(blocks, boundaries, [&](const WallFace& w) {
-    out.push_back(
-        {w.centre, wallViscousForce(*w.block, w.face, w.a, w.c, settings) / w.s_out.norm() / 0.5});
+  forEachWallFace(blocks, boundaries, &settings, [&](const WallFace& w) {
+    out.push_back({w.centre, w.friction / w.s_out.norm() / 0.5});
   });
   return out;
 }

@@ -240,18 +240,61 @@ void UnsteadyFlow::endStep() {
   });
 }
 
+namespace {
+
+// The arrays of a time level, in the checkpoint's order.
+template <class Level>
+auto levelArrays(Level& l) {
+  return std::array{&l.Q.v[0], &l.Q.v[1], &l.Q.v[2], &l.Q.v[3],   &l.Q.v[4],   &l.V,
+                    &l.grid.x, &l.grid.y, &l.grid.z, &l.swept[0], &l.swept[1], &l.swept[2]};
+}
+
+}  // namespace
+
+void UnsteadyFlow::shareGrids() {
+  const parallel::BlockThreads& threads = solver_.threads();
+  if (!threads.ranks().distributed()) return;
+  std::vector<std::vector<double>> data(now_.size());
+  for (std::size_t bi = 0; bi < now_.size(); ++bi)
+    for (const auto* levels : {&now_, &before_})
+      for (const auto* x : {&(*levels)[bi].grid.x, &(*levels)[bi].grid.y, &(*levels)[bi].grid.z})
+        data[bi].insert(data[bi].end(), x->begin(), x->end());
+  threads.ranks().shareBlocks(threads.owner(), data);
+  for (std::size_t bi = 0; bi < now_.size(); ++bi) {
+    const double* in = data[bi].data();
+    for (auto* levels : {&now_, &before_})
+      for (auto* x : {&(*levels)[bi].grid.x, &(*levels)[bi].grid.y, &(*levels)[bi].grid.z}) {
+        std::copy_n(in, x->size(), x->begin());
+        in += x->size();
+      }
+  }
+}
+
 void UnsteadyFlow::save(io::ByteWriter& out) const {
   out.put<std::uint8_t>(moving_ ? 1 : 0);
   out.put<std::uint64_t>(now_.size());
+  const parallel::BlockThreads& threads = solver_.threads();
+  if (!threads.ranks().distributed()) {
+    for (const auto* levels : {&now_, &before_})
+      for (const Level& l : *levels)
+        for (const auto* a : levelArrays(l)) out.putDoubles(*a);
+    return;
+  }
+  // Each block's two levels from its owner (collective), then written as one rank would.
+  std::vector<std::vector<double>> data(now_.size());
+  for (std::size_t bi = 0; bi < now_.size(); ++bi)
+    for (const auto* levels : {&now_, &before_})
+      for (const auto* a : levelArrays((*levels)[bi]))
+        data[bi].insert(data[bi].end(), a->begin(), a->end());
+  threads.ranks().shareBlocks(threads.owner(), data);
+  std::vector<const double*> at(now_.size());
+  for (std::size_t bi = 0; bi < now_.size(); ++bi) at[bi] = data[bi].data();
   for (const auto* levels : {&now_, &before_})
-    for (const Level& l : *levels) {
-      for (const auto& v : l.Q.v) out.putDoubles(v);
-      out.putDoubles(l.V);
-      out.putDoubles(l.grid.x);
-      out.putDoubles(l.grid.y);
-      out.putDoubles(l.grid.z);
-      for (const auto& s : l.swept) out.putDoubles(s);
-    }
+    for (std::size_t bi = 0; bi < now_.size(); ++bi)
+      for (const auto* a : levelArrays((*levels)[bi])) {
+        out.putDoubles(std::span<const double>(at[bi], a->size()));
+        at[bi] += a->size();
+      }
 }
 
 void UnsteadyFlow::restore(io::ByteReader& in) {

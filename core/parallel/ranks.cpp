@@ -1,6 +1,7 @@
 #include "parallel/ranks.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <numeric>
 
@@ -41,6 +42,7 @@ const Ranks& Ranks::single() {
 void Ranks::shareBlocks(const std::vector<int>& owner,
                         std::vector<std::vector<double>>& data) const {
   if (!distributed()) return;
+  const double t0 = MPI_Wtime();
   std::vector<int> counts(std::size_t(size_), 0), displacements(std::size_t(size_), 0);
   for (std::size_t b = 0; b < data.size(); ++b)
     counts[std::size_t(owner[b])] += int(data[b].size());
@@ -58,11 +60,24 @@ void Ranks::shareBlocks(const std::vector<int>& owner,
     std::copy_n(all.begin() + std::ptrdiff_t(from), data[b].size(), data[b].begin());
     from += data[b].size();
   }
+  shared_seconds_ += MPI_Wtime() - t0;
+}
+
+std::vector<double> Ranks::gather(double value) const {
+  std::vector<std::vector<double>> each(std::size_t(size_), std::vector<double>(1, 0.0));
+  std::vector<int> owner(static_cast<std::size_t>(size_));
+  std::iota(owner.begin(), owner.end(), 0);
+  each[std::size_t(rank_)][0] = value;
+  shareBlocks(owner, each);
+  std::vector<double> out;
+  for (const auto& v : each) out.push_back(v[0]);
+  return out;
 }
 
 void Ranks::exchange(const std::vector<std::vector<double>>& send,
                      std::vector<std::vector<double>>& recv) const {
   if (!distributed()) return;
+  const double t0 = MPI_Wtime();
   std::vector<MPI_Request> requests;
   requests.reserve(2 * std::size_t(size_));
   for (int r = 0; r < size_; ++r) {
@@ -78,16 +93,20 @@ void Ranks::exchange(const std::vector<std::vector<double>>& send,
     MPI_Isend(out.data(), int(out.size()), MPI_DOUBLE, r, 0, MPI_COMM_WORLD, &requests.back());
   }
   MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  halo_seconds_ += MPI_Wtime() - t0;
 }
 
 bool Ranks::any(bool flag) const {
   if (!distributed()) return flag;
+  const double t0 = MPI_Wtime();
   int mine = flag ? 1 : 0, result = 0;
   MPI_Allreduce(&mine, &result, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  shared_seconds_ += MPI_Wtime() - t0;
   return result != 0;
 }
 
 void Ranks::abort(int status) const {
+  std::fflush(nullptr);  // what this rank said last (the error) before MPI ends every rank
   if (mpi_) MPI_Abort(MPI_COMM_WORLD, status);
   std::exit(status);
 }

@@ -34,10 +34,18 @@ class Ranks {
   // Stops every rank of the run (MPI_Abort) with this exit status; never returns.
   [[noreturn]] void abort(int status) const;
 
+  // Wall-clock seconds this rank has spent in the operations above (waiting for the others
+  // included): the halo messages (exchange) and the shared block data (shareBlocks, any).
+  double haloSeconds() const { return halo_seconds_; }
+  double sharedSeconds() const { return shared_seconds_; }
+  // One value of each rank, in rank order, on every rank.
+  std::vector<double> gather(double value) const;
+
  private:
   Ranks(int rank, int size, bool mpi) : rank_(rank), size_(size), mpi_(mpi) {}
   int rank_ = 0, size_ = 1;
   bool mpi_ = false;
+  mutable double halo_seconds_ = 0.0, shared_seconds_ = 0.0;
 };
 
 // MPI for the lifetime of main: MPI_Init_thread (funnelled: only the main thread calls MPI, the

@@ -8,6 +8,7 @@
 #include "flow/multigrid.hpp"
 #include "flow/steady_solver.hpp"
 #include "io/plot3d.hpp"
+#include "mesh/block_split.hpp"
 #include "mesh/wing_c_h_grid.hpp"
 #include "support/naca0012_case.hpp"
 #include "support/test_support.hpp"
@@ -92,7 +93,7 @@ BENCHMARK(BM_EulerIteration3D)->Unit(benchmark::kMillisecond);
 // 3D on the generated ONERA M6 grid (mesh/wing_c_h_grid.hpp, the shipped workflow's wing, one
 // block): level 0 coarse (30720 cells), 1 medium (245760), 2 fine (1966080), a flow developed
 // by 30 iterations. Per cell per iteration: the residual and the LU-SGS sweep pair.
-std::unique_ptr<FlowSolver> onerM6(int level) {
+std::unique_ptr<FlowSolver> onerM6(int level, std::size_t max_block_cells = 0) {
   AircraftGeometry g;
   WingStation root, tip;
   root.chord = 0.810491 / 0.64607;  // in mean chords, as the workflow's grid
@@ -106,9 +107,18 @@ std::unique_ptr<FlowSolver> onerM6(int level) {
   s.wall_spacing_fine = 1e-3;
   mesh::GridSet grid = mesh::wingCHGrid(g, s);
   std::vector<FlowBlock> blocks;
-  for (const auto& b : grid.blocks) blocks.push_back(makeFlowBlock(b));
+  std::vector<FaceKinds> kinds;
+  if (max_block_cells == 0) {
+    for (const auto& b : grid.blocks) blocks.push_back(makeFlowBlock(b));
+    kinds = grid.kinds;
+  } else {
+    for (auto& p : mesh::splitBlocks(grid.blocks, max_block_cells, 1, {true, false, true})) {
+      blocks.push_back(makeFlowBlock(p.block));
+      kinds.push_back(grid.kinds[p.parent]);
+    }
+  }
   auto solver =
-      std::make_unique<FlowSolver>(std::move(blocks), grid.kinds, test::fluxScheme("hllew"),
+      std::make_unique<FlowSolver>(std::move(blocks), kinds, test::fluxScheme("hllew"),
                                    freestream(0.8395, 3.06 * M_PI / 180.0), Reconstruction{});
   solver->initializeFreestream();
   for (int it = 0; it < 30; ++it) solver->iterate(20.0, 1.0);
@@ -122,6 +132,26 @@ void BM_WingIteration3D(benchmark::State& state) {
   state.counters["cells"] = double(solver->cells());
 }
 BENCHMARK(BM_WingIteration3D)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// Threads over blocks (issue 18): the medium and fine wing grids split into 8 blocks, a
+// single-grid iteration on 1 and 2 threads, wall-clock time (the threads' work, not the calling
+// thread's CPU time). Args: level, threads.
+void BM_WingIterationThreads(benchmark::State& state) {
+  const int level = int(state.range(0));
+  auto solver = onerM6(level, level == 1 ? 245760 / 8 : 1966080 / 8);
+  solver->setThreads(int(state.range(1)));
+  for (auto _ : state) benchmark::DoNotOptimize(solver->iterate(50.0, 1.0));
+  state.SetItemsProcessed(state.iterations() * std::int64_t(solver->cells()));
+  state.counters["cells"] = double(solver->cells());
+  state.counters["blocks"] = double(solver->blocks().size());
+}
+BENCHMARK(BM_WingIterationThreads)
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Args({2, 1})
+    ->Args({2, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // The residual alone (MUSCL + flux, every direction) of the same wing grids, per cell: the part of
 // a 3D iteration whose rows across the contiguous direction lie a grid plane apart.
