@@ -550,6 +550,34 @@ foreach(wf IN ITEMS wing_gust_3d wing_gust_3d_flexible)
       PASS_REGULAR_EXPRESSION "the same bytes at [0-9 ]+ ${mode}, and resumed at")
   endforeach()
 endforeach()
+# A 2D multiblock case: the C-grid's plunge through a 1-cos gust split into 4 blocks (12 steps),
+# the same bytes at 1-4 ranks; and its cruise split converges to the unsplit loads to 1e-8.
+add_test(NAME parallel.ranks_same_bits.naca0012_free_plunge_1mcos
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/same_bits.sh $<TARGET_FILE:gustwb>
+                 ${PROJECT_SOURCE_DIR}/workflows/naca0012_free_plunge_1mcos.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/ranks_same_bits_naca0012 ranks
+                 --set aerodynamics.grid.max_block_cells=4096 --set time.steps=12
+                 --set output.images=false)
+set_tests_properties(parallel.ranks_same_bits.naca0012_free_plunge_1mcos PROPERTIES
+  PASS_REGULAR_EXPRESSION "the same bytes at 1 2 3 4 ranks, and resumed at 3 from 2")
+# The wing-body (the SST stand-in's coarse cruise, 30 W-cycles) in 8 blocks at 1-4 ranks.
+add_test(NAME parallel.ranks_same_bits.sst_cruise_m09
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/same_bits.sh $<TARGET_FILE:gustwb>
+                 ${PROJECT_SOURCE_DIR}/workflows/sst_cruise_m09.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/ranks_same_bits_sst_cruise_m09 ranks
+                 --set aerodynamics.grid.level=coarse --set aerodynamics.multigrid_levels=3
+                 --set aerodynamics.steady_iterations=30 --set aerodynamics.grid.max_block_cells=8000
+                 --set output.images=false)
+set_tests_properties(parallel.ranks_same_bits.sst_cruise_m09 PROPERTIES
+  PASS_REGULAR_EXPRESSION "the same bytes at 1 2 3 4 ranks, and resumed at: a steady run, none")
+add_test(NAME parallel.split_same_loads.naca0012_euler_m08
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/split_same_loads.sh $<TARGET_FILE:gustwb>
+                 ${PROJECT_SOURCE_DIR}/workflows/naca0012_euler_m08.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_euler_m08
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/naca0012_euler_m08_split 4096)
+set_tests_properties(parallel.split_same_loads.naca0012_euler_m08 PROPERTIES
+  DEPENDS workflow.run.naca0012_euler_m08
+  PASS_REGULAR_EXPRESSION "split into 4 blocks: CL, CD and Cm within 1e-8 of the unsplit run")
 add_test(NAME parallel.mpi_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/mpi_faults.sh $<TARGET_FILE:gustwb>
                  ${CMAKE_CURRENT_SOURCE_DIR}/coupled/wing_gust_3d.yaml

@@ -471,22 +471,24 @@ GridSet buildGrid(const ParamSet& p, const GridRequest& r) {
     }
     out.scale(g.real("length_unit"));
   }
-  // Blocks of bounded size: never cut across the walls' normal lines (j of the generated
-  // grids; a file's blocks are taken as they are when their normal direction is unknown).
+  // Blocks of bounded size: never cut across the walls' normal lines (j of the wing_c_h grids, k of
+  // the 2D ones; a file's blocks are taken as they are: their normal direction is unknown).
   const std::size_t max_cells = std::size_t(g.integer("max_block_cells"));
   bool too_big = false;
   for (const auto& b : out.blocks)
     too_big = too_big || (b.points[0] - 1) * (b.points[1] - 1) * (b.points[2] - 1) > max_cells;
   if (too_big) {
-    if (!(generate && g.string("generator") == "wing_c_h"))
+    if (!generate)
       g.fail("max_block_cells",
-             fmt::format("a block of this grid has more than {} cells, and only the wing_c_h "
-                         "generator's blocks are split (their wall-normal direction is known)",
+             fmt::format("a block of this grid has more than {} cells, and only generated grids' "
+                         "blocks are split (their wall-normal direction is known); split a grid "
+                         "file's blocks where it is made",
                          max_cells));
     const std::size_t multiple = std::size_t(1) << (r.multigrid_levels - 1);
     std::vector<SplitPiece> pieces;
     try {
-      pieces = splitBlocks(out.blocks, max_cells, multiple, {true, false, true});
+      const bool normal_j = g.string("generator") == "wing_c_h";
+      pieces = splitBlocks(out.blocks, max_cells, multiple, {true, !normal_j, normal_j});
     } catch (const Error& e) {
       g.fail("max_block_cells", e.what());
     }

@@ -50,12 +50,16 @@ for n in "${counts[@]:1}"; do
   done
 done
 
-# Half the steps at one count, the rest resumed at another.
+# Half the steps at one count, the rest resumed at another (a steady run: nothing to resume).
 first=1 then=2
 [ "$mode" = ranks ] && first=2 then=3
 steps=$(sed -n 's/^  steps: \([0-9]*\).*/\1/p' "$work/n1/workflow.resolved.yaml" | head -1)
-launch "$first" run "$workflow" --output "$work/split" --force --set "time.steps=$((steps / 2))" \
-  "${extra[@]}" > "$work/split.log" 2>&1 &&
+if [ "$steps" -lt 2 ]; then
+  echo "the same bytes at ${counts[*]} $mode, and resumed at: a steady run, none"
+  exit 0
+fi
+launch "$first" run "$workflow" --output "$work/split" --force "${extra[@]}" \
+  --set "time.steps=$((steps / 2))" > "$work/split.log" 2>&1 &&
   launch "$then" run "$workflow" --resume "$work/split" "${extra[@]}" > "$work/split2.log" 2>&1 ||
   { echo "the run resumed at $then $mode failed"; cat "$work/split.log" "$work/split2.log"; exit 1; }
 grep -q "resuming from checkpoint step $((steps / 2))" "$work/split2.log" ||
