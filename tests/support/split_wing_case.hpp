@@ -33,16 +33,25 @@ inline const TurbulenceModel& baldwinLomax() {
   return *made;
 }
 
-inline flow::FlowSolver splitWing(bool viscous) {
+// A swept, tapered wing of NACA 4-digit thickness, 12 %, root chord 1 m, semispan 1.5 m, the
+// tip twisted 3 deg nose down (the 3D verification tests' too).
+inline AircraftGeometry sweptWing(bool half) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   AircraftGeometry g;
-  g.half_model = true;
+  g.half_model = half;
   WingStation root, tip;
   root.chord = 1.0;
   root.thickness = tip.thickness = 0.12;
   tip.leading_edge = Eigen::Vector3d(1.5 * std::tan(40.0 * kDeg), 1.5, 0.0);
   tip.chord = 0.4;
+  tip.twist = -3.0 * kDeg;
   g.wing.stations = {root, tip};
+  return g;
+}
+
+inline flow::FlowSolver splitWing(bool viscous) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  const AircraftGeometry g = sweptWing(true);
   mesh::WingGridSettings s;
   s.level = 0;
   s.cells_section = 32;

@@ -12,6 +12,7 @@
 #include "flow/surface_loads.hpp"
 #include "mesh/block_split.hpp"
 #include "mesh/wing_c_h_grid.hpp"
+#include "support/split_wing_case.hpp"
 #include "support/test_support.hpp"
 
 namespace gustwb::flow {
@@ -19,19 +20,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// A swept, tapered wing of NACA 4-digit thickness, 12 %, root chord 1 m, semispan 1.5 m.
-AircraftGeometry sweptWing(bool half) {
-  AircraftGeometry g;
-  g.half_model = half;
-  WingStation root, tip;
-  root.chord = 1.0;
-  root.thickness = tip.thickness = 0.12;
-  tip.leading_edge = Eigen::Vector3d(1.5 * std::tan(40.0 * kDeg), 1.5, 0.0);
-  tip.chord = 0.4;
-  tip.twist = -3.0 * kDeg;
-  g.wing.stations = {root, tip};
-  return g;
-}
+using test::sweptWing;
 
 mesh::GridSet coarseGrid(bool half, std::size_t max_cells) {
   mesh::WingGridSettings s;
