@@ -11,6 +11,7 @@
 #include <fmt/ranges.h>
 
 #include "flow/span_loads.hpp"
+#include "io/atomic_file.hpp"
 #include "io/flow_solution.hpp"
 #include "mesh/grid_quality.hpp"
 #include "mesh/grid_sources.hpp"
@@ -512,6 +513,23 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   logThreads();
 }
 
+void CfdModel::writeBlocks() const {
+  // blocks.csv: the blocks as the run has them (after max_block_cells' split) and where each
+  // runs: its rank and its thread there.
+  const parallel::BlockThreads& t = solver_->threads();
+  std::vector<std::size_t> cells;
+  for (const auto& b : solver_->blocks())
+    cells.push_back(std::size_t(b.cells[0] * b.cells[1] * b.cells[2]));
+  const std::vector<int> slot = parallel::threadSlots(cells, t.threads(), t.owner());
+  std::string table = "block,name,cells_i,cells_j,cells_k,cells,rank,thread\n";
+  for (std::size_t bi = 0; bi < cells.size(); ++bi) {
+    const auto& b = solver_->blocks()[bi];
+    table += fmt::format("{},{},{},{},{},{},{},{}\n", bi + 1, b.name, b.cells[0], b.cells[1],
+                         b.cells[2], cells[bi], t.owner().empty() ? 0 : t.owner()[bi], slot[bi]);
+  }
+  io::writeFileAtomically(context_.output_dir / "blocks.csv", table, "the block table");
+}
+
 void CfdModel::shareFields() const {
   solver_->shareState(moves_);
   if (unsteady_ && unsteady_->moving()) unsteady_->shareGrids();
@@ -721,6 +739,7 @@ io::FlowCondition CfdModel::flowCondition() const {
 void CfdModel::initialize() {
   if (!context_.output_dir.empty())
     std::ofstream(context_.output_dir / "grid_quality.txt") << quality_report_;
+  if (!context_.output_dir.empty()) writeBlocks();
   const double alpha = reference_.alpha_rad;
   if (!initial_solution_.empty()) {
     // The cruise of an earlier run on the same grid, taken as it is.

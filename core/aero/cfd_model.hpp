@@ -67,8 +67,9 @@ class CfdModel final : public AerodynamicModel {
   // The rigid motion of the grid for the state q at time t [c/V] (structure and forced).
   mesh::RigidMotion rigidMotion(std::span<const double> q, double t) const;
   void sampleModes();
-  void logThreads() const;  // how the blocks are spread over parallel.threads
-  void steadyCruise();      // the steady solution from the free stream
+  void logThreads() const;   // how the blocks are spread over parallel.threads
+  void writeBlocks() const;  // blocks.csv: each block's cells, rank and thread
+  void steadyCruise();       // the steady solution from the free stream
   flow::SteadyResult solveSteady(std::FILE* convergence);  // ... its iterations
   void reportCruise(const flow::SteadyResult& result);     // ... its log lines
   void generalizedForces(std::vector<double>& F) const;    // Eq. 5 of the current wall loads [N]

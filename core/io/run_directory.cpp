@@ -16,7 +16,7 @@
 namespace gustwb {
 
 bool isRunOutput(const std::string& name) {
-  static constexpr std::array<std::string_view, 14> kNames = {kResolvedWorkflowFile,
+  static constexpr std::array<std::string_view, 15> kNames = {kResolvedWorkflowFile,
                                                               kLogFile,
                                                               kHistoryFile,
                                                               "convergence.csv",
@@ -25,6 +25,7 @@ bool isRunOutput(const std::string& name) {
                                                               "sections.csv",
                                                               "sections_measured.csv",
                                                               "grid_quality.txt",
+                                                              "blocks.csv",
                                                               "cruise.flow",
                                                               "modes.csv",
                                                               "fields",

@@ -14,17 +14,28 @@ BlockThreads::BlockThreads(const std::vector<std::size_t>& block_cells, int thre
   if (ranks.distributed() && owner_.empty()) owner_ = balanceBlocks(block_cells, ranks.size());
   if (!ranks.distributed()) owner_.clear();
   if (threads_ == 1 && owner_.empty()) return;
-  // This rank's blocks, balanced over its threads in the same way.
-  std::vector<std::size_t> mine, cells;
-  for (std::size_t bi = 0; bi < block_cells.size(); ++bi)
-    if (owns(bi)) {
-      mine.push_back(bi);
-      cells.push_back(block_cells[bi]);
-    }
-  const std::vector<int> slot = balanceBlocks(cells, threads_);
+  const std::vector<int> slot = threadSlots(block_cells, threads_, owner_);
   blocks_of_slot_.assign(std::size_t(threads_), {});
-  for (std::size_t n = 0; n < mine.size(); ++n)
-    blocks_of_slot_[std::size_t(slot[n])].push_back(mine[n]);
+  for (std::size_t bi = 0; bi < block_cells.size(); ++bi)
+    if (owns(bi)) blocks_of_slot_[std::size_t(slot[bi])].push_back(bi);
+}
+
+std::vector<int> threadSlots(const std::vector<std::size_t>& block_cells, int threads,
+                             const std::vector<int>& owner) {
+  std::vector<int> slot(block_cells.size(), 0);
+  const int ranks = owner.empty() ? 1 : *std::max_element(owner.begin(), owner.end()) + 1;
+  for (int r = 0; r < ranks; ++r) {
+    // Rank r's blocks, in block order, balanced over its threads as the ranks are.
+    std::vector<std::size_t> mine, cells;
+    for (std::size_t bi = 0; bi < block_cells.size(); ++bi)
+      if (owner.empty() || owner[bi] == r) {
+        mine.push_back(bi);
+        cells.push_back(block_cells[bi]);
+      }
+    const std::vector<int> s = balanceBlocks(cells, threads);
+    for (std::size_t n = 0; n < mine.size(); ++n) slot[mine[n]] = s[n];
+  }
+  return slot;
 }
 
 void BlockThreads::forEach(std::size_t blocks,

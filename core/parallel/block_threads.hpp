@@ -47,6 +47,11 @@ class BlockThreads {
   std::vector<std::vector<std::size_t>> blocks_of_slot_;  // empty: one thread, all blocks
 };
 
+// The thread slot of every block on its rank, as each rank's BlockThreads assigns them (its blocks
+// balanced by cells over its threads); owner empty: one rank holds all.
+std::vector<int> threadSlots(const std::vector<std::size_t>& block_cells, int threads,
+                             const std::vector<int>& owner);
+
 // sum over all blocks of part(block): each rank's blocks by its threads, every block's part
 // shared with every rank, added in block order.
 double sumOverBlocks(const BlockThreads& threads, std::size_t blocks,

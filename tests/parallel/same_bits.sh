@@ -41,7 +41,13 @@ if [ "$mode" = ranks ]; then
 else
   grep -q "threads: 2 (" "$work/n2.log" || { echo "the run at 2 threads did not spread its blocks"; cat "$work/n2.log"; exit 1; }
 fi
-files=$(cd "$work/n1" && find . -type f ! -name gustwb.log ! -name .gustwb.lock ! -name workflow.resolved.yaml | sort)
+# blocks.csv says where each block ran: at 2, on both ranks (or threads).
+column=7
+[ "$mode" = threads ] && column=8
+[ "$(awk -F, -v c=$column 'NR > 1 { seen[$c] = 1 } END { print length(seen) }' "$work/n2/blocks.csv")" -eq 2 ] ||
+  { echo "blocks.csv of the run at 2 $mode does not spread the blocks over two"; cat "$work/n2/blocks.csv"; exit 1; }
+# Every other file the run writes (not its log, lock and resolved workflow, which name the count).
+files=$(cd "$work/n1" && find . -type f ! -name gustwb.log ! -name .gustwb.lock ! -name workflow.resolved.yaml ! -name blocks.csv | sort)
 [ "$(echo "$files" | grep -c ckpt)" -ge 1 ] && [ "$(echo "$files" | grep -c fields/)" -ge 2 ] ||
   { echo "the run wrote no checkpoint or fields: $files"; exit 1; }
 for n in "${counts[@]:1}"; do
