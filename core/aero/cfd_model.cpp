@@ -1041,7 +1041,7 @@ void CfdModel::subiterate(const MotionState& state, AeroLoads& loads) {
       q_elastic_[m] = state.q[elastic_[m]];
     }
     if (!same) {
-      motion_->place(rigid, q_elastic_, grids_);
+      motion_->place(rigid, q_elastic_, grids_, solver_->threads());
       unsteady_->moveGrid(grids_);
       placed_ = true;
       placed_rigid_ = rigid;

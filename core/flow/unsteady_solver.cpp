@@ -137,9 +137,14 @@ void UnsteadyFlow::setGust(const GustProfile& gust, double t_next, double x_ref)
   coarse_stale_ = true;
   gust_ = true;
   auto& blocks = solver_.blocks();
-  std::vector<double> s, y, u, v, w;
-  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+  // The gust at this rank's blocks' faces, a block a thread (the gust plugin serves all threads).
+  struct Query {
+    std::vector<double> s, y, u, v, w;
+  };
+  std::vector<Query> scratch(std::size_t(solver_.threads().threads()));
+  solver_.threads().forEach(blocks.size(), [&](std::size_t bi, int slot) {
     FlowBlock& b = blocks[bi];
+    auto& [s, y, u, v, w] = scratch[std::size_t(slot)];
     for (int d = 0; d < 3; ++d) {
       auto& Gg = gust_flux_[bi][d];
       if (b.thin[d]) {
@@ -168,7 +173,7 @@ void UnsteadyFlow::setGust(const GustProfile& gust, double t_next, double x_ref)
         Gg[f] = -(u[f] * S.x[f] + v[f] * S.y[f] + w[f] * S.z[f]);
     }
     compose(bi);
-  }
+  });
 }
 
 void UnsteadyFlow::compose(std::size_t bi) {

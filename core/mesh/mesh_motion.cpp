@@ -59,12 +59,12 @@ void GridMotion::addMode(std::vector<std::vector<Eigen::Vector3d>> shape) {
 }
 
 void GridMotion::place(const RigidMotion& rigid, std::span<const double> q,
-                       std::vector<StructuredBlock>& out) {
+                       std::vector<StructuredBlock>& out, const parallel::BlockThreads& blocks) {
   if (q.size() != shapes_.size())
     throw Error(
         fmt::format("grid motion: {} elastic coordinates for {} modes", q.size(), shapes_.size()));
   if (out.size() != base_.size()) out = base_;
-  for (std::size_t bi = 0; bi < base_.size(); ++bi) {
+  blocks.forEach(base_.size(), [&](std::size_t bi, int) {
     const StructuredBlock& b = base_[bi];
     StructuredBlock& o = out[bi];
     if (o.points != b.points) o = b;
@@ -76,7 +76,7 @@ void GridMotion::place(const RigidMotion& rigid, std::span<const double> q,
       o.y[n] = x.y();
       o.z[n] = x.z();
     }
-  }
+  });
 }
 
 }  // namespace gustwb::mesh

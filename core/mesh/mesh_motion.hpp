@@ -22,6 +22,7 @@
 #include <Eigen/Core>
 
 #include "mesh/structured_block.hpp"
+#include "parallel/block_threads.hpp"
 
 namespace gustwb::mesh {
 
@@ -48,8 +49,10 @@ class GridMotion {
   std::size_t modes() const { return shapes_.size(); }
 
   // The grid for a rigid motion and the elastic coordinates q (one per added mode).
-  void place(const RigidMotion& rigid, std::span<const double> q,
-             std::vector<StructuredBlock>& out);
+  // ... of the blocks this rank owns, a block a thread (the others' points are left as they
+  // were: their owners place them).
+  void place(const RigidMotion& rigid, std::span<const double> q, std::vector<StructuredBlock>& out,
+             const parallel::BlockThreads& blocks = {});
 
  private:
   std::vector<StructuredBlock> base_;

@@ -2,6 +2,8 @@
 // extent, its declared peak reached and never exceeded, continuous when it says so, batch and
 // point evaluation equal, deterministic and free of hidden state.
 #include <cmath>
+#include <thread>
+#include <vector>
 
 #include "contract_checks.hpp"
 #include "gustwb/gust_profile.hpp"
@@ -119,6 +121,40 @@ TEST_P(GustContract, DeterministicAndIndependentInstances) {
   evaluate(*b, s);
   EXPECT_EQ(evaluate(*a, s), before);
   EXPECT_EQ(evaluate(*b, s), before);
+}
+
+// parallel.threads: one gust object serves every thread's blocks at once (gust_profile.hpp), so it
+// may keep no state between calls. Four threads, each its own stretch of s (and span) many times
+// over through the one object: every answer the bits of that query alone.
+TEST_P(GustContract, OneObjectServesManyThreadsAtOnce) {
+  const auto g = make();
+  const GustExtent x = g->extent();
+  constexpr std::size_t kThreads = 4;
+  std::vector<std::vector<double>> s(kThreads), y(kThreads), alone(kThreads);
+  auto query = [&](std::size_t t) {
+    const std::size_t n = s[t].size();
+    std::vector<double> u(n), v(n), w(n);
+    g->velocity(GustQuery{s[t], y[t], 0.5 * double(t)}, GustVelocity{u, v, w});
+    u.insert(u.end(), v.begin(), v.end());
+    u.insert(u.end(), w.begin(), w.end());
+    return u;
+  };
+  for (std::size_t t = 0; t < kThreads; ++t) {
+    for (double v : samples(x, 0.37 + 0.11 * double(t))) {
+      s[t].push_back(v);
+      y[t].push_back(0.1 * double(t));
+    }
+    alone[t] = query(t);
+  }
+  std::vector<int> wrong(kThreads, 0);
+  std::vector<std::thread> threads;
+  for (std::size_t t = 0; t < kThreads; ++t)
+    threads.emplace_back([&, t] {
+      for (int repeat = 0; repeat < 200; ++repeat)
+        if (query(t) != alone[t]) ++wrong[t];
+    });
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(wrong, std::vector<int>(kThreads, 0));
 }
 
 INSTANTIATE_TEST_SUITE_P(Discovered, GustContract,

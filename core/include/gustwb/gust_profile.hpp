@@ -75,6 +75,8 @@ class GUSTWB_API GustProfile : public PluginObject {
   static constexpr PluginKind kind = PluginKind::Gust;
   ~GustProfile() override;
 
+  // Called on one object from several threads at once (a block a thread, the workflow's
+  // parallel.threads): it must keep no state between calls.
   virtual void velocity(const GustQuery& query, const GustVelocity& out) const = 0;
   virtual GustExtent extent() const = 0;
   // A stochastic gust's spectrum; a discrete gust has none.
