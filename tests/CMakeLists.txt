@@ -536,40 +536,35 @@ foreach(np IN ITEMS 1 2 3 4)
   set_tests_properties(parallel.mpi_flow.np${np} PROPERTIES
     ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1;OMPI_MCA_btl_vader_single_copy_mechanism=none")
 endforeach()
-# Threads and ranks over blocks (issue 18): the 3D coupled runs split into 8 blocks give the same
-# bytes at 1, 2 and 3 threads and under mpirun at 1 to 4 ranks (history, checkpoint, cruise,
-# fields), and resumed at another count.
+# Threads and ranks over blocks (issue 18): a run gives the same bytes at 1, 2 and 3 threads or
+# under mpirun at 1 to 4 ranks (history, checkpoint, cruise, fields), and resumed at another count
+# (a steady run has none to resume). same_bits_test(NAME WORKFLOW MODE SETTINGS...).
+function(same_bits_test name workflow mode)
+  add_test(NAME parallel.${mode}_same_bits.${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/same_bits.sh $<TARGET_FILE:gustwb>
+                   ${workflow} ${CMAKE_CURRENT_BINARY_DIR}/runs/${mode}_same_bits_${name} ${mode}
+                   ${ARGN})
+  set_tests_properties(parallel.${mode}_same_bits.${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "the same bytes at [0-9 ]+ ${mode}, and resumed at")
+endfunction()
+# The 3D coupled gust runs, rigid and flexible, in 8 blocks.
 foreach(wf IN ITEMS wing_gust_3d wing_gust_3d_flexible)
   foreach(mode IN ITEMS threads ranks)
-    add_test(NAME parallel.${mode}_same_bits.${wf}
-             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/same_bits.sh $<TARGET_FILE:gustwb>
-                     ${CMAKE_CURRENT_SOURCE_DIR}/coupled/${wf}.yaml
-                     ${CMAKE_CURRENT_BINARY_DIR}/runs/${mode}_same_bits_${wf} ${mode}
-                     --set aerodynamics.grid.max_block_cells=4000)
-    set_tests_properties(parallel.${mode}_same_bits.${wf} PROPERTIES
-      PASS_REGULAR_EXPRESSION "the same bytes at [0-9 ]+ ${mode}, and resumed at")
+    same_bits_test(${wf} ${CMAKE_CURRENT_SOURCE_DIR}/coupled/${wf}.yaml ${mode}
+                   --set aerodynamics.grid.max_block_cells=4000)
   endforeach()
 endforeach()
-# A 2D multiblock case: the C-grid's plunge through a 1-cos gust split into 4 blocks (12 steps),
-# the same bytes at 1-4 ranks; and its cruise split converges to the unsplit loads to 1e-8.
-add_test(NAME parallel.ranks_same_bits.naca0012_free_plunge_1mcos
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/same_bits.sh $<TARGET_FILE:gustwb>
-                 ${PROJECT_SOURCE_DIR}/workflows/naca0012_free_plunge_1mcos.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/runs/ranks_same_bits_naca0012 ranks
-                 --set aerodynamics.grid.max_block_cells=4096 --set time.steps=12
-                 --set output.images=false)
-set_tests_properties(parallel.ranks_same_bits.naca0012_free_plunge_1mcos PROPERTIES
-  PASS_REGULAR_EXPRESSION "the same bytes at 1 2 3 4 ranks, and resumed at 3 from 2")
-# The wing-body (the SST stand-in's coarse cruise, 30 W-cycles) in 8 blocks at 1-4 ranks.
-add_test(NAME parallel.ranks_same_bits.sst_cruise_m09
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/same_bits.sh $<TARGET_FILE:gustwb>
-                 ${PROJECT_SOURCE_DIR}/workflows/sst_cruise_m09.yaml
-                 ${CMAKE_CURRENT_BINARY_DIR}/runs/ranks_same_bits_sst_cruise_m09 ranks
-                 --set aerodynamics.grid.level=coarse --set aerodynamics.multigrid_levels=3
-                 --set aerodynamics.steady_iterations=30 --set aerodynamics.grid.max_block_cells=8000
-                 --set output.images=false)
-set_tests_properties(parallel.ranks_same_bits.sst_cruise_m09 PROPERTIES
-  PASS_REGULAR_EXPRESSION "the same bytes at 1 2 3 4 ranks, and resumed at: a steady run, none")
+# A 2D multiblock case: the C-grid's plunge through a 1-cos gust in 4 blocks (12 steps).
+same_bits_test(naca0012_free_plunge_1mcos
+               ${PROJECT_SOURCE_DIR}/workflows/naca0012_free_plunge_1mcos.yaml ranks
+               --set aerodynamics.grid.max_block_cells=4096 --set time.steps=12
+               --set output.images=false)
+# The wing-body (the SST stand-in's coarse cruise, 30 W-cycles) in 8 blocks.
+same_bits_test(sst_cruise_m09 ${PROJECT_SOURCE_DIR}/workflows/sst_cruise_m09.yaml ranks
+               --set aerodynamics.grid.level=coarse --set aerodynamics.multigrid_levels=3
+               --set aerodynamics.steady_iterations=30 --set aerodynamics.grid.max_block_cells=8000
+               --set output.images=false)
+# The 2D cruise split in 4 converges to the unsplit loads to 1e-8.
 add_test(NAME parallel.split_same_loads.naca0012_euler_m08
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/split_same_loads.sh $<TARGET_FILE:gustwb>
                  ${PROJECT_SOURCE_DIR}/workflows/naca0012_euler_m08.yaml

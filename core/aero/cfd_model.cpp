@@ -517,9 +517,7 @@ void CfdModel::writeBlocks() const {
   // blocks.csv: the blocks as the run has them (after max_block_cells' split) and where each
   // runs: its rank and its thread there.
   const parallel::BlockThreads& t = solver_->threads();
-  std::vector<std::size_t> cells;
-  for (const auto& b : solver_->blocks())
-    cells.push_back(std::size_t(b.cells[0] * b.cells[1] * b.cells[2]));
+  const std::vector<std::size_t> cells = solver_->blockCells();
   const std::vector<int> slot = parallel::threadSlots(cells, t.threads(), t.owner());
   std::string table = "block,name,cells_i,cells_j,cells_k,cells,rank,thread\n";
   for (std::size_t bi = 0; bi < cells.size(); ++bi) {
@@ -538,47 +536,38 @@ void CfdModel::shareFields() const {
 void CfdModel::logThreads() const {
   const parallel::BlockThreads& t = solver_->threads();
   const parallel::Ranks& ranks = t.ranks();
-  if (ranks.distributed()) {
-    // The cells of each rank: the busiest sets the pace.
-    std::vector<std::size_t> cells(std::size_t(ranks.size()), 0), blocks(cells.size(), 0);
-    for (std::size_t bi = 0; bi < solver_->blocks().size(); ++bi) {
-      const auto& b = solver_->blocks()[bi];
-      cells[std::size_t(t.owner()[bi])] += std::size_t(b.cells[0] * b.cells[1] * b.cells[2]);
-      ++blocks[std::size_t(t.owner()[bi])];
-    }
+  const std::vector<std::size_t> cells = solver_->blockCells();
+  // Each part's (rank's or thread's) blocks and cells: the busiest sets the pace.
+  auto logShares = [&](const char* what, const std::vector<std::vector<std::size_t>>& parts) {
     std::vector<std::string> shares;
-    for (std::size_t r = 0; r < cells.size(); ++r)
-      shares.push_back(fmt::format("{}: {} blocks {} cells", r, blocks[r], cells[r]));
-    const std::size_t most = *std::max_element(cells.begin(), cells.end());
-    context_.log->info("ranks: {} ({}); the busiest has {:.1f} % of the cells, the balance {:.3f}",
-                       ranks.size(), fmt::join(shares, ", "),
-                       100.0 * double(most) / double(solver_->cells()),
-                       double(solver_->cells()) / (double(most) * ranks.size()));
-    if (solver_->blocks().size() < std::size_t(ranks.size()))
+    std::size_t most = 0, total = 0;
+    for (std::size_t p = 0; p < parts.size(); ++p) {
+      std::size_t n = 0;
+      for (std::size_t bi : parts[p]) n += cells[bi];
+      most = std::max(most, n);
+      total += n;
+      shares.push_back(fmt::format("{}: {} blocks {} cells", p, parts[p].size(), n));
+    }
+    context_.log->info("{}: {} ({}); the busiest has {:.1f} % of the cells, the balance {:.3f}",
+                       what, parts.size(), fmt::join(shares, ", "),
+                       100.0 * double(most) / double(total),
+                       double(total) / (double(most) * double(parts.size())));
+  };
+  if (ranks.distributed()) {
+    std::vector<std::vector<std::size_t>> of_rank(std::size_t(ranks.size()));
+    for (std::size_t bi = 0; bi < cells.size(); ++bi)
+      of_rank[std::size_t(t.owner()[bi])].push_back(bi);
+    logShares("ranks", of_rank);
+    if (cells.size() < std::size_t(ranks.size()))
       throw Error(fmt::format(
           "{} ranks for {} blocks: a rank without blocks has nothing to do; split the grid "
           "(aerodynamics.grid.max_block_cells) or run fewer ranks",
-          ranks.size(), solver_->blocks().size()));
+          ranks.size(), cells.size()));
   }
   if (t.threads() <= 1) return;
-  // Each thread's share of the cells: the slowest sets the pace.
-  std::vector<std::string> shares;
-  std::size_t most = 0, total = 0, blocks_here = 0;
-  for (const auto& blocks : t.blocksOfSlot()) {
-    std::size_t cells = 0;
-    for (std::size_t bi : blocks) {
-      const auto& b = solver_->blocks()[bi];
-      cells += std::size_t(b.cells[0] * b.cells[1] * b.cells[2]);
-    }
-    most = std::max(most, cells);
-    total += cells;
-    blocks_here += blocks.size();
-    shares.push_back(fmt::format("{} blocks {} cells", blocks.size(), cells));
-  }
-  context_.log->info(
-      "threads{}: {} ({}); the busiest has {:.1f} % of the cells, the balance {:.3f}",
-      ranks.distributed() ? " of rank 0" : "", t.threads(), fmt::join(shares, ", "),
-      100.0 * double(most) / double(total), double(total) / (double(most) * t.threads()));
+  logShares(ranks.distributed() ? "threads of rank 0" : "threads", t.blocksOfSlot());
+  std::size_t blocks_here = 0;
+  for (const auto& blocks : t.blocksOfSlot()) blocks_here += blocks.size();
   if (blocks_here < std::size_t(t.threads()))
     context_.log->warn(
         "threads: {} threads for {} blocks leave {} idle: split the grid (grid.max_block_cells)",

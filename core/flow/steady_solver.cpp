@@ -23,10 +23,7 @@ FlowSolver::FlowSolver(std::vector<FlowBlock> blocks, const std::vector<FaceKind
       lusgs_(1, LuSgs(freestream.gamma)) {}
 
 void FlowSolver::setParallel(int threads, const parallel::Ranks& ranks, std::vector<int> owner) {
-  std::vector<std::size_t> cells;
-  for (const FlowBlock& b : blocks_)
-    cells.push_back(std::size_t(b.cells[0] * b.cells[1] * b.cells[2]));
-  threads_ = parallel::BlockThreads(cells, threads, ranks, std::move(owner));
+  threads_ = parallel::BlockThreads(blockCells(), threads, ranks, std::move(owner));
   boundaries_.distribute(threads_);
   const auto slots = std::size_t(threads_.threads());
   auto perSlot = [slots](auto& scratch) {
@@ -126,9 +123,16 @@ void FlowSolver::setTurbulence(const TurbulenceModel& model) {
   eddy_.emplace(model, *viscous());
 }
 
+std::vector<std::size_t> FlowSolver::blockCells() const {
+  std::vector<std::size_t> cells;
+  for (const FlowBlock& b : blocks_)
+    cells.push_back(std::size_t(b.cells[0] * b.cells[1] * b.cells[2]));
+  return cells;
+}
+
 std::size_t FlowSolver::cells() const {
   std::size_t n = 0;
-  for (const auto& b : blocks_) n += std::size_t(b.cells[0] * b.cells[1] * b.cells[2]);
+  for (std::size_t c : blockCells()) n += c;
   return n;
 }
 

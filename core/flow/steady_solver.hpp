@@ -124,6 +124,7 @@ class FlowSolver {
   const Boundaries& boundaries() const { return boundaries_; }
   const Freestream& freestream() const { return freestream_; }
   std::size_t cells() const;
+  std::vector<std::size_t> blockCells() const;  // the interior cells of each block
 
  private:
   std::vector<FlowBlock> blocks_;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <exception>
-#include <thread>
 
 #include <omp.h>
 
@@ -77,10 +76,6 @@ double sumOverBlocks(const BlockThreads& threads, std::size_t blocks,
   double sum = 0.0;
   for (const auto& p : parts) sum += p[0];
   return sum;
-}
-
-int hardwareThreads() {
-  return int(std::max(1u, std::thread::hardware_concurrency()));
 }
 
 }  // namespace gustwb::parallel

@@ -57,7 +57,4 @@ std::vector<int> threadSlots(const std::vector<std::size_t>& block_cells, int th
 double sumOverBlocks(const BlockThreads& threads, std::size_t blocks,
                      const std::function<double(std::size_t)>& part);
 
-// The threads a machine offers (std::thread::hardware_concurrency, at least 1).
-int hardwareThreads();
-
 }  // namespace gustwb::parallel
