@@ -564,6 +564,14 @@ same_bits_test(sst_cruise_m09 ${PROJECT_SOURCE_DIR}/workflows/sst_cruise_m09.yam
                --set aerodynamics.grid.level=coarse --set aerodynamics.multigrid_levels=3
                --set aerodynamics.steady_iterations=30 --set aerodynamics.grid.max_block_cells=8000
                --set output.images=false)
+# A sweep under mpirun (the quasi-steady search, the flow solver's confirmation in 4 blocks): the
+# serial sweep's tables and histories at 2 ranks, and stopped at 2 and resumed at 3 (25 s).
+add_test(NAME parallel.sweep_ranks.naca0012_cs25_sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/sweep_ranks.sh $<TARGET_FILE:gustwb>
+                 ${PROJECT_SOURCE_DIR}/workflows/naca0012_cs25_sweep.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_ranks)
+set_tests_properties(parallel.sweep_ranks.naca0012_cs25_sweep PROPERTIES
+  PASS_REGULAR_EXPRESSION "stopped at 2 and resumed at 3, give the serial sweep's tables")
 # The 2D cruise split in 4 converges to the unsplit loads to 1e-8.
 add_test(NAME parallel.split_same_loads.naca0012_euler_m08
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/split_same_loads.sh $<TARGET_FILE:gustwb>

@@ -558,11 +558,12 @@ void CfdModel::logThreads() const {
     for (std::size_t bi = 0; bi < cells.size(); ++bi)
       of_rank[std::size_t(t.owner()[bi])].push_back(bi);
     logShares("ranks", of_rank);
+    // A rank without blocks still takes part (every workflow runs under mpirun), idle.
     if (cells.size() < std::size_t(ranks.size()))
-      throw Error(fmt::format(
-          "{} ranks for {} blocks: a rank without blocks has nothing to do; split the grid "
+      context_.log->warn(
+          "ranks: {} ranks for {} blocks leave {} idle: split the grid "
           "(aerodynamics.grid.max_block_cells) or run fewer ranks",
-          ranks.size(), cells.size()));
+          ranks.size(), cells.size(), std::size_t(ranks.size()) - cells.size());
   }
   if (t.threads() <= 1) return;
   logShares(ranks.distributed() ? "threads of rank 0" : "threads", t.blocksOfSlot());

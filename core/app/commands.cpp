@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -125,14 +127,30 @@ namespace {
 
 // Under mpirun, a rank but the first writes into a directory of its own, removed at the end:
 // every rank runs the same steps (the collective ones among them in the same order), and only
-// rank 0's files are the run's.
+// rank 0's files are the run's. A rank that was killed could not remove its own: the next rank
+// to start on the machine removes those whose process is gone.
 struct RankScratch {
   std::filesystem::path path;
   explicit RankScratch(int rank) {
     if (rank == 0) return;
-    path = std::filesystem::temp_directory_path() /
-           fmt::format("gustwb-rank{}-{}", rank, static_cast<long>(::getpid()));
+    const std::filesystem::path tmp = std::filesystem::temp_directory_path();
+    removeLeftovers(tmp);
+    path = tmp / fmt::format("gustwb-rank{}-{}", rank, static_cast<long>(::getpid()));
     std::filesystem::create_directories(path);
+  }
+  // gustwb-rank<R>-<PID> of a process that no longer runs (kill(PID, 0): no such process).
+  static void removeLeftovers(const std::filesystem::path& tmp) {
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(tmp, ec)) {
+      const std::string name = e.path().filename().string();
+      long rank = 0, pid = 0;
+      int used = 0;
+      if (std::sscanf(name.c_str(), "gustwb-rank%ld-%ld%n", &rank, &pid, &used) != 2 ||
+          used != int(name.size()) || pid <= 0)
+        continue;
+      if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+        std::filesystem::remove_all(e.path(), ec);
+    }
   }
   ~RankScratch() {
     std::error_code ignored;
@@ -160,19 +178,13 @@ namespace {
 int runOnThisRank(const RunOptions& options) {
   const parallel::Ranks& ranks = parallel::Ranks::world();
   const bool root = ranks.rank() == 0;
+  // The message seconds of this run (a sweep runs its cases in one process).
+  const double halo_before = ranks.haloSeconds(), shared_before = ranks.sharedSeconds();
   try {
     PluginRegistry registry;
     registry.addBuiltins();
     Workflow wf = loadWorkflow(options.workflow, registry, options.overrides);
-    if (wf.sweep.present && !options.sweep_case) {
-      if (ranks.distributed())
-        throw Error(fmt::format(
-            "{}: a sweep does not run under mpirun yet (its cases one after the other on {} "
-            "ranks); run it as one process, with parallel.threads for its blocks, or run its "
-            "cases under mpirun one by one",
-            wf.file.string(), ranks.size()));
-      return runSweep(options, wf, registry);
-    }
+    if (wf.sweep.present && !options.sweep_case) return runSweep(options, wf, registry);
     wf.sweep.present = false;  // a case of a sweep is one run
     const std::string resolved = resolvedYaml(wf);
     RunLog run_log;
@@ -307,8 +319,8 @@ int runOnThisRank(const RunOptions& options) {
       if (ranks.distributed() && suffix.empty()) {
         // Per rank: the seconds in halo messages and in shared block data (loads, norms, outputs),
         // waiting for the slowest included, since the run began.
-        const auto halo = ranks.gather(ranks.haloSeconds());
-        const auto shared = ranks.gather(ranks.sharedSeconds());
+        const auto halo = ranks.gather(ranks.haloSeconds() - halo_before);
+        const auto shared = ranks.gather(ranks.sharedSeconds() - shared_before);
         for (int r = 0; r < ranks.size(); ++r)
           log->info("rank {}: {:.3f} s in halo messages, {:.3f} s in shared block data", r,
                     halo[std::size_t(r)], shared[std::size_t(r)]);

@@ -34,6 +34,9 @@ struct RunLog {
     console->set_level(spdlog::level::err);
     console->set_pattern("%^%l%$ rank " + std::to_string(rank) + ": %v");
   }
+  // A rank but the first, of a command whose every message rank 0 gives (a sweep's): nothing on
+  // the console (its cases' runs say their errors themselves).
+  void silentRank() { sinks->sinks().front()->set_level(spdlog::level::off); }
   // truncate: a new run's log; a resumed run appends to the first part's.
   void addFile(const std::filesystem::path& file, bool truncate = true) {
     auto sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file.string(), truncate);

@@ -5,6 +5,12 @@
 // workflow is checked before the first runs. `--resume RUN_DIR` continues a stopped sweep: the
 // cases in sweep.csv are done, the next one resumes from its checkpoint (or starts), the rest
 // run.
+//
+// Under mpirun every rank runs the sweep, and each case over all of them: the cases' collective
+// steps in the same order on every rank. Rank 0 writes the sweep's files; what it reads back
+// from them (the cases done, whether a case resumes, a case's peaks, which steer the
+// golden-section search) it broadcasts, so that every rank runs the same cases, whatever the
+// others' scratch folders hold.
 #include <algorithm>
 #include <fstream>
 
@@ -17,6 +23,7 @@
 #include "gustwb/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/run_directory.hpp"
+#include "parallel/ranks.hpp"
 #include "render/run_renderer.hpp"
 
 namespace gustwb::app {
@@ -27,8 +34,49 @@ std::string overrideOf(const SweepSettings& sweep, double value) {
   return fmt::format("{}={:.17g}", sweep.key, value);
 }
 
+const parallel::Ranks& ranks() {
+  return parallel::Ranks::world();
+}
+bool root() {
+  return ranks().rank() == 0;
+}
+
+// Rank 0's answer on every rank.
+bool rootSays(bool yes) {
+  std::vector<double> v{yes ? 1.0 : 0.0};
+  ranks().broadcast(v);
+  return v[0] != 0.0;
+}
+
+// A case's row as rank 0 reads it from its run directory, on every rank.
+SweepRow summarized(const SweepSettings& sweep, double value,
+                    const std::filesystem::path& case_dir) {
+  SweepRow row;
+  row.value = value;
+  if (root()) row = summarizeSweepCase(sweep, value, case_dir);
+  std::vector<double> v{
+      row.peak,         row.peak_signed,       row.peak_time, row.has_damping ? 1.0 : 0.0,
+      row.frequency_hz, row.reduced_frequency, row.damping,   row.residual};
+  ranks().broadcast(v);
+  row.peak = v[0];
+  row.peak_signed = v[1];
+  row.peak_time = v[2];
+  row.has_damping = v[3] != 0.0;
+  row.frequency_hz = v[4];
+  row.reduced_frequency = v[5];
+  row.damping = v[6];
+  row.residual = v[7];
+  return row;
+}
+
+void writeTable(const std::filesystem::path& file, const std::string& text, const char* what) {
+  if (root()) io::writeFileAtomically(file, text, what);
+}
+
 // One case of the sweep into case_dir, the sweep's overrides and these: resumed from its
-// checkpoint when it is the stopped case of a resumed sweep (and has begun), else afresh.
+// checkpoint when it is the stopped case of a resumed sweep (and has begun), else afresh. (Under
+// mpirun the ranks but the first read a resumed case's checkpoint from case_dir and write into
+// their own scratch.)
 int runCase(const RunOptions& options, const std::vector<std::string>& more,
             const std::filesystem::path& case_dir, bool resume_it) {
   RunOptions one;
@@ -36,7 +84,7 @@ int runCase(const RunOptions& options, const std::vector<std::string>& more,
   one.overrides = options.overrides;
   one.overrides.insert(one.overrides.end(), more.begin(), more.end());
   one.sweep_case = true;
-  if (resume_it && std::filesystem::exists(case_dir / kResolvedWorkflowFile)) {
+  if (rootSays(resume_it && std::filesystem::exists(case_dir / kResolvedWorkflowFile))) {
     one.resume = case_dir;
   } else {
     one.output = case_dir;
@@ -45,12 +93,15 @@ int runCase(const RunOptions& options, const std::vector<std::string>& more,
   return run(one);
 }
 
-// Cases already done by a stopped sweep: the rows of its sweep.csv.
+// Cases already done by a stopped sweep: the rows of its sweep.csv (rank 0's, on every rank).
 std::size_t casesDone(const std::filesystem::path& table) {
-  std::ifstream in(table);
-  std::size_t lines = 0;
-  for (std::string line; std::getline(in, line);) lines += line.empty() ? 0 : 1;
-  return lines > 0 ? lines - 1 : 0;
+  std::vector<double> lines{0.0};
+  if (root()) {
+    std::ifstream in(table);
+    for (std::string line; std::getline(in, line);) lines[0] += line.empty() ? 0 : 1;
+  }
+  ranks().broadcast(lines);
+  return lines[0] > 0 ? std::size_t(lines[0]) - 1 : 0;
 }
 
 // The confirmation stage (SweepSettings::confirm): the critical value and confirm_neighbours
@@ -109,7 +160,7 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
           return status;
         }
       }
-      const SweepRow confirmed = summarizeSweepCase(sweep, value, case_dir);
+      const SweepRow confirmed = summarized(sweep, value, case_dir);
       if (sorted[i] == &rows[critical])
         critical_histories.push_back(
             {fmt::format("{} ({})", model.entry->name, name), case_dir / kHistoryFile});
@@ -119,9 +170,9 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
       log->info("  {} = {:.6g}: peak |{}| {:.6g} with '{}' against {:.6g} searched (ratio {:.4f})",
                 sweep.key, value, sweep.monitor, confirmed.peak, model.entry->name, sorted[i]->peak,
                 ratio);
-      if (k >= done) io::writeFileAtomically(dir / "confirm.csv", table, "the confirmation table");
+      if (k >= done) writeTable(dir / "confirm.csv", table, "the confirmation table");
     }
-  io::writeFileAtomically(dir / "confirm.csv", table, "the confirmation table");
+  writeTable(dir / "confirm.csv", table, "the confirmation table");
   log->info("wrote {}", (dir / "confirm.csv").string());
   return kExitOk;
 }
@@ -131,6 +182,7 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
 int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& registry) {
   const SweepSettings& sweep = wf.sweep;
   RunLog run_log;
+  if (!root()) run_log.silentRank();
   const auto& log = run_log.log;
   // Every case checked first: a value the key cannot take stops the sweep before it starts.
   for (std::size_t k = 0; k < sweep.values.size(); ++k) {
@@ -187,9 +239,9 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
           "and --force");
     dir = std::filesystem::absolute(*options.resume);
     checkResumable(dir, resolved, "sweep");
-    lock = RunDirectoryLock(dir);
+    if (root()) lock = RunDirectoryLock(dir);
     done = casesDone(dir / "sweep.csv");
-  } else {
+  } else if (root()) {
     const std::filesystem::path planned = std::filesystem::absolute(
         options.output.value_or(std::filesystem::path("runs") / wf.case_name));
     PreparedRunDirectory prepared = prepareRunDirectory(planned, options.force);
@@ -197,7 +249,7 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
     lock = std::move(prepared.lock);
     io::writeFileAtomically(dir / kResolvedWorkflowFile, resolved, "the resolved workflow");
   }
-  run_log.addFile(dir / kLogFile, !options.resume);
+  if (root()) run_log.addFile(dir / kLogFile, !options.resume);
   log->info("sweep of '{}' over {} values: {}", sweep.key, sweep.values.size(),
             fmt::join(sweep.values, ", "));
   std::vector<SweepRow> rows;
@@ -227,12 +279,11 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
         return status;
       }
     }
-    rows.push_back(summarizeSweepCase(sweep, value, case_dir));
+    rows.push_back(summarized(sweep, value, case_dir));
     rows.back().also = combinations[c];
     rows.back().refined = refined;
     rows.back().case_name = case_dir.filename().string();
-    if (k >= done)
-      io::writeFileAtomically(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
+    if (k >= done) writeTable(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
     return kExitOk;
   };
   for (std::size_t c = 0; c < combinations.size(); ++c) {
@@ -277,7 +328,7 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
         "{:.6g}]",
         also_text, sweep.monitor, peak, sweep.key, m, a, b);
   }
-  io::writeFileAtomically(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
+  writeTable(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
   std::size_t critical = 0;
   for (std::size_t k = 0; k < rows.size(); ++k)
     if (rows[k].peak > rows[critical].peak) critical = k;
@@ -317,6 +368,7 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
             confirmCritical(options, wf, rows, critical, dir, log, critical_histories);
         status != kExitOk)
       return status;
+  if (!root()) return kExitOk;
   render::RunRenderer renderer(wf, dir, log, std::nullopt);
   renderer.drawSweep(sweep, rows, critical_histories);
   renderer.report();

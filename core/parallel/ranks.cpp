@@ -105,6 +105,13 @@ bool Ranks::any(bool flag) const {
   return result != 0;
 }
 
+void Ranks::broadcast(std::vector<double>& values) const {
+  if (!distributed()) return;
+  const double t0 = MPI_Wtime();
+  MPI_Bcast(values.data(), int(values.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  shared_seconds_ += MPI_Wtime() - t0;
+}
+
 void Ranks::abort(int status) const {
   std::fflush(nullptr);  // what this rank said last (the error) before MPI ends every rank
   if (mpi_) MPI_Abort(MPI_COMM_WORLD, status);

@@ -31,11 +31,15 @@ class Ranks {
                 std::vector<std::vector<double>>& recv) const;
   // True on every rank if it is on any (a stop request, an error).
   bool any(bool flag) const;
+  // Rank 0's values on every rank (each rank sizes `values` the same): a decision rank 0 took
+  // from its files, which the others follow.
+  void broadcast(std::vector<double>& values) const;
   // Stops every rank of the run (MPI_Abort) with this exit status; never returns.
   [[noreturn]] void abort(int status) const;
 
   // Wall-clock seconds this rank has spent in the operations above (waiting for the others
-  // included): the halo messages (exchange) and the shared block data (shareBlocks, any).
+  // included): the halo messages (exchange) and the shared block data (shareBlocks, any,
+  // broadcast).
   double haloSeconds() const { return halo_seconds_; }
   double sharedSeconds() const { return shared_seconds_; }
   // One value of each rank, in rank order, on every rank.

@@ -24,6 +24,17 @@ void expectOwnedBlocksEqual(const test::ParallelRun& distributed, const test::Pa
   EXPECT_EQ(distributed.norms, alone.norms);
 }
 
+// The collectives a sweep steers by: rank 0's values everywhere; every rank's in rank order.
+TEST(MpiRanks, BroadcastGivesRankZerosValuesAndGatherEachRanksInOrder) {
+  const Ranks& ranks = Ranks::world();
+  std::vector<double> v{10.0 + ranks.rank(), -0.5 * ranks.rank(), 3.25};
+  ranks.broadcast(v);
+  EXPECT_EQ(v, (std::vector<double>{10.0, 0.0, 3.25})) << "rank " << ranks.rank();
+  const std::vector<double> each = ranks.gather(1.5 * ranks.rank());
+  ASSERT_EQ(each.size(), std::size_t(ranks.size()));
+  for (int r = 0; r < ranks.size(); ++r) EXPECT_EQ(each[std::size_t(r)], 1.5 * r);
+}
+
 TEST(MpiFlow, SteadyMultigridCyclesGiveTheSerialBitsOnEveryRank) {
   for (bool viscous : {false, true}) {
     SCOPED_TRACE(viscous ? "Baldwin-Lomax, implicit lines" : "Euler");
