@@ -1063,13 +1063,16 @@ void CfdModel::subiterate(const MotionState& state, AeroLoads& loads) {
 }
 
 void CfdModel::generalizedForces(std::vector<double>& F) const {
-  // F_i = sum_faces phi_i(x_face) . f_face (Eq. 5), f in N.
-  const auto walls = flow::wallForces(solver_->blocks(), solver_->boundaries(),
-                                      solver_->freestream(), solver_->viscous());
-  std::vector<Eigen::Vector3d> f(walls.size());
-  for (std::size_t w = 0; w < walls.size(); ++w) f[w] = force_scale_ * walls[w].force;
-  F.resize(modes_.size());
-  projection_.project(f, {}, F);
+  // F_i = sum_faces phi_i(x_face) . f_face (Eq. 5), f in N, phi_i sampled at the wall faces'
+  // centres (sampleModes), a block's faces at a time (flow::sumOverWallForces).
+  const std::size_t n = modes_.size();
+  F = flow::sumOverWallForces(solver_->blocks(), solver_->boundaries(), solver_->freestream(),
+                              solver_->viscous(), n,
+                              [&](const flow::WallForce& w, std::size_t face, double* sums) {
+                                const Eigen::Vector3d f = force_scale_ * w.force;
+                                for (std::size_t i = 0; i < n; ++i)
+                                  sums[i] += projection_.sample(i, face).displacement.dot(f);
+                              });
 }
 
 void CfdModel::endStep() {

@@ -80,13 +80,16 @@ std::vector<CutPoint> sectionCut(const std::vector<FlowBlock>& blocks, const Bou
 RootMoments rootMoments(const std::vector<FlowBlock>& blocks, const Boundaries& boundaries,
                         const Freestream& inf, const Eigen::Vector3d& root,
                         const ViscousSettings* viscous, const WallSelection& select) {
+  const std::vector<double> sum = sumOverWallForces(
+      blocks, boundaries, inf, viscous, 2, [&](const WallForce& w, std::size_t, double* s) {
+        if (w.centre.y() <= root.y() || (select && !select(w.block, w.face))) return;
+        const Eigen::Vector3d r = (w.centre - root).cross(w.force);
+        s[0] += r.x();
+        s[1] += r.y();
+      });
   RootMoments m;
-  for (const WallForce& w : wallForces(blocks, boundaries, inf, viscous)) {
-    if (w.centre.y() <= root.y() || (select && !select(w.block, w.face))) continue;
-    const Eigen::Vector3d r = (w.centre - root).cross(w.force);
-    m.bending += r.x();
-    m.torsion += r.y();
-  }
+  m.bending = sum[0];
+  m.torsion = sum[1];
   return m;
 }
 

@@ -13,8 +13,7 @@ namespace {
 const char* kFaceNames[6] = {"imin", "imax", "jmin", "jmax", "kmin", "kmax"};
 
 struct WallFace {
-  std::string patch;  // "block/face"
-  int face;           // block face and face cell
+  int face;  // block face and face cell
   long a, c;
   Eigen::Vector3d centre;    // [c]
   Eigen::Vector3d s_out;     // out of the flow, into the body [c^2]
@@ -38,7 +37,6 @@ void forEachWallFaceOf(const FlowBlock& b, std::size_t bi, const Boundaries& bou
         const auto& W = b.W.v;
         // The face centre is the mean of its corners (a cell-centred grid has no wall point).
         visit(WallFace{
-            b.name + "/" + kFaceNames[fb.face],
             fb.face,
             a,
             c,
@@ -50,9 +48,17 @@ void forEachWallFaceOf(const FlowBlock& b, std::size_t bi, const Boundaries& bou
       }
 }
 
-// Every wall face in block order. On a distributed solver (boundaries.owner() not empty) each
-// block's faces are evaluated by its owner and shared, so every rank visits the same faces with
-// the same values (collective: every rank must call it).
+std::size_t wallFacesOf(const Boundaries& boundaries, std::size_t bi) {
+  std::size_t walls = 0;
+  for (const FaceBoundary& fb : boundaries.faces()[bi])
+    walls += std::size_t(std::count(fb.kind.begin(), fb.kind.end(), BoundaryKind::SlipWall));
+  return walls;
+}
+
+// Every wall face in block order, for what needs the faces themselves (the surface's tables,
+// the span's strips, the grid motion's walls). On a distributed solver (boundaries.owner() not
+// empty) each block's faces are evaluated by its owner and shared, so every rank visits the same
+// faces with the same values (collective: every rank must call it).
 template <class Visit>
 void forEachWallFace(const std::vector<FlowBlock>& blocks, const Boundaries& boundaries,
                      const ViscousSettings* viscous, Visit&& visit) {
@@ -64,10 +70,7 @@ void forEachWallFace(const std::vector<FlowBlock>& blocks, const Boundaries& bou
   const parallel::Ranks& ranks = boundaries.ranks();
   std::vector<std::vector<double>> shared(blocks.size());
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
-    std::size_t walls = 0;
-    for (const FaceBoundary& fb : boundaries.faces()[bi])
-      walls += std::size_t(std::count(fb.kind.begin(), fb.kind.end(), BoundaryKind::SlipWall));
-    shared[bi].assign(kWallFaceDoubles * walls, 0.0);
+    shared[bi].assign(kWallFaceDoubles * wallFacesOf(boundaries, bi), 0.0);
     if (boundaries.owner()[bi] != ranks.rank()) continue;
     double* out = shared[bi].data();
     forEachWallFaceOf(blocks[bi], bi, boundaries, viscous, [&](const WallFace& w) {
@@ -82,14 +85,12 @@ void forEachWallFace(const std::vector<FlowBlock>& blocks, const Boundaries& bou
   }
   ranks.shareBlocks(boundaries.owner(), shared);
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
-    const FlowBlock& b = blocks[bi];
     const double* in = shared[bi].data();
     for (const FaceBoundary& fb : boundaries.faces()[bi])
       for (long c = 0; c < fb.extent[1]; ++c)
         for (long a = 0; a < fb.extent[0]; ++a) {
           if (fb.kind[std::size_t(a + fb.extent[0] * c)] != BoundaryKind::SlipWall) continue;
-          visit(WallFace{b.name + "/" + kFaceNames[fb.face],
-                         fb.face,
+          visit(WallFace{fb.face,
                          a,
                          c,
                          Eigen::Vector3d(in[0], in[1], in[2]),
@@ -100,6 +101,32 @@ void forEachWallFace(const std::vector<FlowBlock>& blocks, const Boundaries& bou
           in += kWallFaceDoubles;
         }
   }
+}
+
+// `width` sums over every wall face of add(face, index, sums), index the face's place in block
+// order (wallForces'): each block's part is summed by its owner over its own faces in face order,
+// shared (`width` doubles a block, where the faces themselves are 14 a face), and the parts are
+// added in block order, serial or not: the same bits at any rank count (collective).
+template <class Add>
+std::vector<double> sumOverWallFaces(const std::vector<FlowBlock>& blocks,
+                                     const Boundaries& boundaries, const ViscousSettings* viscous,
+                                     std::size_t width, Add&& add) {
+  std::vector<std::vector<double>> parts(blocks.size(), std::vector<double>(width, 0.0));
+  const bool distributed = !boundaries.owner().empty();
+  std::size_t index = 0;
+  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+    std::size_t w = index;
+    index += wallFacesOf(boundaries, bi);
+    if (distributed && boundaries.owner()[bi] != boundaries.ranks().rank()) continue;
+    double* part = parts[bi].data();
+    forEachWallFaceOf(blocks[bi], bi, boundaries, viscous,
+                      [&](const WallFace& f) { add(f, w++, part); });
+  }
+  if (distributed) boundaries.ranks().shareBlocks(boundaries.owner(), parts);
+  std::vector<double> sum(width, 0.0);
+  for (const auto& part : parts)
+    for (std::size_t k = 0; k < width; ++k) sum[k] += part[k];
+  return sum;
 }
 
 // The force of the flow on one wall face: pressure, and friction when viscous.
@@ -138,9 +165,16 @@ struct Accumulated {
 Coefficients wallCoefficients(const std::vector<FlowBlock>& blocks, const Boundaries& boundaries,
                               const Freestream& inf, double alpha_rad, double reference_area,
                               const Eigen::Vector3d& moment_point, const ViscousSettings* viscous) {
+  // Force and moment, a block's part at a time.
+  const std::vector<double> sum = sumOverWallFaces(
+      blocks, boundaries, viscous, 6, [&](const WallFace& w, std::size_t, double* s) {
+        const Eigen::Vector3d f = faceForce(w, inf.p);
+        const Eigen::Vector3d r = (w.centre - moment_point).cross(f);
+        for (int d = 0; d < 3; ++d) s[d] += f[d], s[3 + d] += r[d];
+      });
   Accumulated total;
-  forEachWallFace(blocks, boundaries, viscous,
-                  [&](const WallFace& w) { total.add(w, inf.p, moment_point); });
+  total.force = Eigen::Vector3d(sum[0], sum[1], sum[2]);
+  total.moment = Eigen::Vector3d(sum[3], sum[4], sum[5]);
   return total.coefficients(alpha_rad, reference_area);
 }
 
@@ -150,9 +184,12 @@ std::vector<PatchLoads> wallCoefficientsByPatch(const std::vector<FlowBlock>& bl
                                                 const Eigen::Vector3d& moment_point,
                                                 const ViscousSettings* viscous) {
   std::vector<std::pair<std::string, Accumulated>> patches;
+  std::pair<std::size_t, int> last{blocks.size(), -1};  // the patch: block and block face
   forEachWallFace(blocks, boundaries, viscous, [&](const WallFace& w) {
-    if (patches.empty() || patches.back().first != w.patch)
-      patches.emplace_back(w.patch, Accumulated{});
+    if (last != std::pair(w.block_index, w.face)) {
+      last = {w.block_index, w.face};
+      patches.emplace_back(blocks[w.block_index].name + "/" + kFaceNames[w.face], Accumulated{});
+    }
     patches.back().second.add(w, inf.p, moment_point);
   });
   std::vector<PatchLoads> out;
@@ -169,6 +206,16 @@ std::vector<WallForce> wallForces(const std::vector<FlowBlock>& blocks,
     out.push_back({w.centre, faceForce(w, inf.p), w.block_index, w.face});
   });
   return out;
+}
+
+std::vector<double> sumOverWallForces(const std::vector<FlowBlock>& blocks,
+                                      const Boundaries& boundaries, const Freestream& inf,
+                                      const ViscousSettings* viscous, std::size_t width,
+                                      const WallForceSum& part) {
+  return sumOverWallFaces(
+      blocks, boundaries, viscous, width, [&](const WallFace& w, std::size_t index, double* sums) {
+        part({w.centre, faceForce(w, inf.p), w.block_index, w.face}, index, sums);
+      });
 }
 
 std::vector<SurfacePoint> wallPressure(const std::vector<FlowBlock>& blocks,

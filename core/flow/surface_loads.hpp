@@ -68,6 +68,17 @@ std::vector<WallForce> wallForces(const std::vector<FlowBlock>& blocks,
                                   const Boundaries& boundaries, const Freestream& inf,
                                   const ViscousSettings* viscous = nullptr);
 
+// `width` sums over every wall face of part(face, index, sums), sums its block's part (index:
+// the face's place in wallForces' order). Each block's part is taken by its owner over its own
+// faces and shared (`width` doubles a block, not the faces), and the parts are added in block
+// order: the same bits at any rank count; collective. The loads of a subiteration (the generalized
+// forces of Eq. 5, the root moments) go this way; wallCoefficients too.
+using WallForceSum = std::function<void(const WallForce& face, std::size_t index, double* sums)>;
+std::vector<double> sumOverWallForces(const std::vector<FlowBlock>& blocks,
+                                      const Boundaries& boundaries, const Freestream& inf,
+                                      const ViscousSettings* viscous, std::size_t width,
+                                      const WallForceSum& part);
+
 // The skin friction of every wall face, in the order of wallPressure: the traction of the flow
 // on the wall (its viscous force over its area) over q_inf (= 1/2).
 struct WallFriction {

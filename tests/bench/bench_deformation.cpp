@@ -9,6 +9,8 @@
 
 #include <cmath>
 
+#include "flow/span_loads.hpp"
+#include "flow/surface_loads.hpp"
 #include "flow/unsteady_solver.hpp"
 #include "support/plate_wing_case.hpp"
 
@@ -77,6 +79,24 @@ void BM_WingPlace(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * std::int64_t(c.solver->cells()));
 }
 BENCHMARK(BM_WingPlace)->Arg(0)->Arg(1)->ArgName("level")->Unit(benchmark::kMillisecond);
+
+// The loads a subiteration takes from the walls (issue 18: a block's part at a time): the forces
+// and moments, and the root's bending and torsion. Items are wall faces.
+void BM_WallLoads(benchmark::State& state) {
+  Case c(int(state.range(0)));
+  const auto& blocks = c.solver->blocks();
+  const Boundaries& boundaries = c.solver->boundaries();
+  const std::size_t faces = wallForces(blocks, boundaries, c.solver->freestream()).size();
+  for (auto _ : state) {
+    const Coefficients k = wallCoefficients(blocks, boundaries, c.solver->freestream(), 0.05, 1.0,
+                                            Eigen::Vector3d(0.25, 0.0, 0.0));
+    const RootMoments m = rootMoments(blocks, boundaries, c.solver->freestream(),
+                                      Eigen::Vector3d::Zero(), nullptr, {});
+    benchmark::DoNotOptimize(k.cl + m.bending);
+  }
+  state.SetItemsProcessed(state.iterations() * std::int64_t(faces));
+}
+BENCHMARK(BM_WallLoads)->Arg(0)->Arg(1)->ArgName("level")->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace gustwb::flow
