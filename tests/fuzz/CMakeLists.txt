@@ -1,5 +1,6 @@
 # Fuzz targets (libFuzzer, clang from Debian) for the readers of outside input: the workflow
-# loader's YAML layer, the Plot3D grid reader and its boundary file's, the mode-file reader and the Nastran one. A project of its own,
+# loader's YAML layer, the Plot3D grid reader and its boundary file's, the mode-file reader, the Nastran one
+# and the gust table's. A project of its own,
 # built with clang, -fsanitize=fuzzer,address,undefined, from the readers' sources (they depend
 # on nothing else of the core). .ci/fuzz builds it and runs each target for a bounded time on
 # its seed corpus (corpus/<target>/: the shipped files and small generated ones).
@@ -22,7 +23,8 @@ set(sanitize -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
 function(fuzz_target name)
   add_executable(${name} ${ARGN} ${root}/core/base/error.cpp)
   target_include_directories(${name} PRIVATE ${root}/core ${root}/core/include
-                                             ${root}/plugins/structure/modal)
+                                             ${root}/plugins/structure/modal
+                                             ${root}/plugins/gust/gust_file)
   target_compile_options(${name} PRIVATE -g -O1 ${sanitize})
   target_link_options(${name} PRIVATE ${sanitize})
   target_link_libraries(${name} PRIVATE Eigen3::Eigen fmt::fmt yaml-cpp)
@@ -34,3 +36,4 @@ fuzz_target(fuzz_mode_file fuzz_mode_file.cpp ${root}/plugins/structure/modal/mo
 fuzz_target(fuzz_nastran fuzz_nastran.cpp ${root}/plugins/structure/modal/nastran_modes.cpp)
 fuzz_target(fuzz_plot3d_boundaries fuzz_plot3d_boundaries.cpp ${root}/core/io/plot3d_boundaries.cpp
             ${root}/core/mesh/face_patch.cpp)
+fuzz_target(fuzz_gust_table fuzz_gust_table.cpp ${root}/plugins/gust/gust_file/gust_table.cpp)

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <istream>
 #include <map>
 #include <string>
 
@@ -38,7 +39,10 @@ GustTable readGustTable(const std::filesystem::path& file, std::size_t max_point
   std::ifstream in(file);
   if (!in)
     throw Error(fmt::format("{}: cannot be read (no such file, or not readable)", file.string()));
-  const std::string name = file.string();
+  return parseGustTable(in, file.string(), max_points);
+}
+
+GustTable parseGustTable(std::istream& in, const std::string& name, std::size_t max_points) {
   std::string line;
   long number = 0;
   std::vector<std::string> header;

@@ -14,6 +14,8 @@
 
 #include <array>
 #include <filesystem>
+#include <iosfwd>
+#include <string>
 #include <vector>
 
 namespace gustwb::gust_file {
@@ -27,5 +29,7 @@ struct GustTable {
 
 // Throws gustwb::Error for an unreadable file or table; at most max_points rows.
 GustTable readGustTable(const std::filesystem::path& file, std::size_t max_points);
+// The same from a stream, its errors naming `name` (the fuzz target's entry).
+GustTable parseGustTable(std::istream& in, const std::string& name, std::size_t max_points);
 
 }  // namespace gustwb::gust_file
