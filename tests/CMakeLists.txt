@@ -402,7 +402,9 @@ set_tests_properties(workflow.files.naca0012_free_plunge_1mcos.ladder PROPERTIES
 # (dn) from the frequency domain, within one realisation's scatter (the verification test
 # averages 8: 1.0003); the theta row's N0 in the sub-hertz band of the short period. The strip
 # model's lift lag takes A-bar of dn from 0.0636 to 0.0509 (frequency domain 0.0491: the same
-# realisation's +3.7 %).
+# realisation's +3.7 %). With the design condition, U_sigma = 24.08 x 0.951775 = 22.9187 m/s
+# TAS (CS-25.341(b)(3) at 9000 m, by hand in cs25_gust_test.cpp) and the strip model's dn limit
+# increment U_sigma A-bar = 1.17 g.
 add_test(NAME workflow.files.sst_continuous_turbulence
          COMMAND ${CMAKE_COMMAND} -E cat
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_continuous_turbulence/turbulence.csv
@@ -410,8 +412,8 @@ add_test(NAME workflow.files.sst_continuous_turbulence
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_continuous_turbulence/spectra.csv)
 set_tests_properties(workflow.files.sst_continuous_turbulence PROPERTIES
   DEPENDS workflow.run.sst_continuous_turbulence
-  PASS_REGULAR_EXPRESSION "quasi_steady,dn [[]g[]],0[.]06[0-9]+,0[.]06[0-9]+,[0-9.]+,0[.]0616[0-9]*,0[.]0616[0-9]*,4[.]0[0-9]*,[-+]?[0-3][.][0-9]+
-.*quasi_steady,theta [[]deg[]],0[.]2[0-9]+,0[.]2[0-9]+,0[.][0-9]+,.*indicial_strip,dn [[]g[]],0[.]05[0-9]+,0[.]05[0-9]+,[0-9.]+,0[.]0491[0-9]*,0[.]0491[0-9]*,1[.]5[0-9]*,[-+]?[0-3][.][0-9]+\n.*f [[]Hz[]],k [[]rad/c[]],w_g von Karman")
+  PASS_REGULAR_EXPRESSION "quasi_steady,dn [[]g[]],0[.]06[0-9]+,0[.]06[0-9]+,[0-9.]+,0[.]0616[0-9]*,0[.]0616[0-9]*,4[.]0[0-9]*,[-+]?[0-3][.][0-9]+,22[.]9187[0-9]*,1[.]4[0-9]+
+.*quasi_steady,theta [[]deg[]],0[.]2[0-9]+,0[.]2[0-9]+,0[.][0-9]+,.*indicial_strip,dn [[]g[]],0[.]05[0-9]+,0[.]05[0-9]+,[0-9.]+,0[.]0491[0-9]*,0[.]0491[0-9]*,1[.]5[0-9]*,[-+]?[0-3][.][0-9]+,22[.]9187[0-9]*,1[.]1[0-9]+\n.*f [[]Hz[]],k [[]rad/c[]],w_g von Karman")
 add_test(NAME coupled.sweep_pitch_damping
          COMMAND gustwb run ${CMAKE_CURRENT_SOURCE_DIR}/coupled/sweep_pitch_damping.yaml
                  --output ${CMAKE_CURRENT_BINARY_DIR}/runs/sweep_pitch_damping --force)

@@ -6,7 +6,8 @@
 #
 # Then the same with the indicial strip model (Wagner's and Kuessner's lift lag). Writes
 # turbulence.csv (sigma, A-bar and N0 of dn, CL, Cm and theta, from each model's time history and
-# from the frequency domain) and spectra.csv (their PSDs, and the von Karman target of w_g).
+# from the frequency domain, and the limit increments U_sigma A-bar at U_sigma = 22.92 m/s TAS)
+# and spectra.csv (their PSDs, and the von Karman target of w_g).
 # Mass, inertia, centre of gravity and derivatives are those of sst_quasi_steady_1mcos_pitch.
 case: sst_continuous_turbulence
 reference:
@@ -39,6 +40,13 @@ gust:
   length_m: 150000
   shortest_wavelength_chords: 2.0
   seed: 1
+  # The design condition (the weights and Z_mo of sst_cs25_sweep): U_sigma of CS-25.341(b)(3),
+  # and in turbulence.csv each load's limit increment U_sigma A-bar.
+  speed: vc
+  z_mo_m: 15000
+  mtow_kg: 2000
+  mlw_kg: 1950
+  mzfw_kg: 1900
 time:
   dt: 0.25
   steps: 220000

@@ -222,31 +222,45 @@ std::vector<TurbulenceStatistic> writeTurbulenceResponse(
         run.model, n, dt_s, t[r0], (n / (segment / 2)) - 1, segment);
   }
 
-  // The columns: turbulence_response.hpp.
+  // The columns: turbulence_response.hpp. With the gust's design condition, the limit
+  // turbulence intensity U_sigma [m/s TAS] and each load's limit increment U_sigma A-bar
+  // (CS-25.341(b)(1), A-bar of the time domain) close each row; empty without.
+  const double U_sigma = spectrum->design_sigma * V;  // [m/s]
+  auto limit = [&](const TurbulenceStatistic& s) {
+    if (!(U_sigma > 0.0)) return std::string(",,\n");
+    if (s.quantity == "w_g [m/s]") return fmt::format(",{:.9g},\n", U_sigma);
+    return fmt::format(",{:.9g},{:.9g}\n", U_sigma, U_sigma * s.sigma / sigma_w);
+  };
+  if (U_sigma > 0.0)
+    log->info("  limit loads P_1g +- U_sigma A-bar with U_sigma = {:.5g} m/s TAS (CS-25.341(b))",
+              U_sigma);
   std::string table =
       "model,quantity,sigma,A_bar,N0 [Hz],sigma frequency domain,A_bar frequency domain,"
-      "N0 frequency domain [Hz],difference [%]\n";
+      "N0 frequency domain [Hz],difference [%],U_sigma [m/s],U_sigma A_bar\n";
   for (const auto& s : statistics) {
     const auto [name, unit] = splitUnit(s.quantity);
     if (s.quantity == "w_g [m/s]") {
-      table += fmt::format("{},{},{:.9g},{:.9g},,{:.9g},1,,{:.4g}\n", s.model, s.quantity, s.sigma,
-                           s.sigma / sigma_w, sigma_w, 100.0 * (s.sigma / sigma_w - 1.0));
+      table += fmt::format("{},{},{:.9g},{:.9g},,{:.9g},1,,{:.4g}", s.model, s.quantity, s.sigma,
+                           s.sigma / sigma_w, sigma_w, 100.0 * (s.sigma / sigma_w - 1.0)) +
+               limit(s);
       log->info("  w_g: sigma = {:.5g} m/s (the spectrum's {:.5g} m/s)", s.sigma, sigma_w);
       continue;
     }
     if (s.sigma_frequency_domain) {
       const double diff = 100.0 * (s.sigma / *s.sigma_frequency_domain - 1.0);
-      table += fmt::format("{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.4g}\n", s.model,
+      table += fmt::format("{},{},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.9g},{:.4g}", s.model,
                            s.quantity, s.sigma, s.sigma / sigma_w, s.N0, *s.sigma_frequency_domain,
-                           *s.sigma_frequency_domain / sigma_w, *s.N0_frequency_domain, diff);
+                           *s.sigma_frequency_domain / sigma_w, *s.N0_frequency_domain, diff) +
+               limit(s);
       log->info(
           "  {}: sigma = {:.5g} {}, A-bar = {:.5g} per m/s, N0 = {:.4g} Hz; frequency domain "
           "{:.5g} ({:+.2f} %), N0 {:.4g} Hz",
           name, s.sigma, unit, s.sigma / sigma_w, s.N0, *s.sigma_frequency_domain, diff,
           *s.N0_frequency_domain);
     } else {
-      table += fmt::format("{},{},{:.9g},{:.9g},{:.9g},,,,\n", s.model, s.quantity, s.sigma,
-                           s.sigma / sigma_w, s.N0);
+      table += fmt::format("{},{},{:.9g},{:.9g},{:.9g},,,,", s.model, s.quantity, s.sigma,
+                           s.sigma / sigma_w, s.N0) +
+               limit(s);
       log->info("  {}: sigma = {:.5g} {}, A-bar = {:.5g} per m/s, N0 = {:.4g} Hz", name, s.sigma,
                 unit, s.sigma / sigma_w, s.N0);
     }

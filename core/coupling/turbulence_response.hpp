@@ -11,6 +11,9 @@
 // (the start transient). The frequency domain integrates |H_y|^2 Phi_w over the band the
 // realisation holds (GustSpectrum::k_min .. k_max), so that both see the same turbulence.
 //
+// With the gust's design condition (GustSpectrum::design_sigma), each row also has U_sigma and the
+// limit increment U_sigma A-bar of CS-25.341(b)(1).
+//
 // Files: turbulence.csv (a row a model and quantity) and spectra.csv (Welch PSDs of the time
 // histories [unit^2/Hz] against f [Hz], the spectrum's Phi_w, and the frequency-domain PSDs).
 #pragma once

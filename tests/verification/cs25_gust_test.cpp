@@ -17,6 +17,7 @@
 
 #include "gustwb/error.hpp"
 #include "gustwb/gust_profile.hpp"
+#include "gustwb/plugin.hpp"
 #include "support/test_support.hpp"
 
 namespace gustwb {
@@ -64,6 +65,52 @@ TEST(Cs25DiscreteGust, WeightsAndAltitudeOutsideTheRuleAreNamed) {
               ::testing::HasSubstr("mlw_kg: must not exceed mtow_kg"));
   EXPECT_THAT(message("z_mo_m: 8000\nmtow_kg: 2000\nmlw_kg: 1950\nmzfw_kg: 1900\n"),
               ::testing::HasSubstr("z_mo_m: the case flies at 9000"));
+}
+
+// CS-25.341(b)(3): the limit turbulence intensity U_sigma = U_sigma_ref F_g [m/s TAS] the
+// von_karman gust carries with its design condition (the weights and Z_mo above), by hand:
+//   9000 m: U_sigma_ref 24.08 (constant above 7315 m), F_g 0.951775: U_sigma 22.91874 (V_D: half)
+//   3000 m: U_sigma_ref 27.43 - 3.35 x 3000 / 7315 = 26.05611, F_g 0.903549: 23.54298
+//   0 m:    27.43 x 0.879437 = 24.12294
+// Tolerance 2e-5 relative: the hand values' digits.
+double designSigma(double altitude_m, const std::string& speed) {
+  ReferenceCondition r = test::sstReference();
+  r.altitude_m = altitude_m;
+  PluginContext context = test::quietContext();
+  context.reference = &r;
+  PluginRegistry& registry = test::registry();
+  const PluginEntry& e = registry.find(PluginKind::Gust, "von_karman");
+  Diagnostics d;
+  const ParamSet p =
+      test::validate(e,
+                     test::parse("sigma_m_s: 1\nlength_m: 5000\nspeed: " + speed +
+                                 "\nz_mo_m: 15000\nmtow_kg: 2000\nmlw_kg: 1950\nmzfw_kg: 1900\n"),
+                     ".", d);
+  EXPECT_TRUE(d.empty()) << (d.empty() ? "" : d.messages.front());
+  const auto g = registry.create<GustProfile>(e, p, context);
+  return g->spectrum()->design_sigma * r.velocity;
+}
+
+TEST(VonKarmanDesignTurbulence, USigmaMatchesTheHandCalculationAtThreeAltitudes) {
+  EXPECT_NEAR(designSigma(9000.0, "vc") / 22.91874, 1.0, 2e-5);
+  EXPECT_NEAR(designSigma(9000.0, "vd") / 11.45937, 1.0, 2e-5);
+  EXPECT_NEAR(designSigma(3000.0, "vc") / 23.54298, 1.0, 2e-5);
+  EXPECT_NEAR(designSigma(0.0, "vc") / 24.12294, 1.0, 2e-5);
+  // Without the design condition, none.
+  EXPECT_EQ(test::makePlugin<GustProfile>("von_karman", "sigma_m_s: 1\nlength_m: 5000\n")
+                ->spectrum()
+                ->design_sigma,
+            0.0);
+}
+
+TEST(VonKarmanDesignTurbulence, APartOfTheDesignConditionIsNamed) {
+  try {
+    test::makePlugin<GustProfile>("von_karman",
+                                  "sigma_m_s: 1\nlength_m: 5000\nspeed: vc\nz_mo_m: 15000\n");
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_THAT(std::string(e.what()), ::testing::HasSubstr("mtow_kg: the design condition needs"));
+  }
 }
 
 }  // namespace

@@ -68,6 +68,9 @@ struct GustSpectrum {
   // k_max the field is band-limited (what lies outside is not in the time histories either).
   double k_min = 0.0;
   double k_max = std::numeric_limits<double>::infinity();
+  // The limit turbulence intensity U_sigma of CS-25.341(b)(3) [V_inf, TAS] when the gust was
+  // given the design condition; 0: none (then no limit loads U_sigma A-bar).
+  double design_sigma = 0.0;
 };
 
 class GUSTWB_API GustProfile : public PluginObject {

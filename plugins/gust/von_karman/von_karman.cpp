@@ -8,6 +8,12 @@
 // 2 lambda_min so that the gust stays continuous. The vertical component always, the lateral
 // one (the same spectrum, its own random numbers) when asked; uniform along the span.
 //
+// With the design condition (speed, Z_mo and the weights, as the discrete gust's), the limit
+// turbulence intensity U_sigma = U_sigma_ref F_g of CS-25.341(b)(3) (TAS; half at V_D,
+// ../shared/cs25_design_condition.hpp) goes with the spectrum, and the core's turbulence.csv
+// gives each load's limit increment U_sigma A-bar (CS-25.341(b)(1): P_L = P_L-1g +- U_sigma
+// A-bar).
+//
 // Units: sigma and L in SI at the boundary; inside, s in chords and w in V_inf.
 //
 //   gust: {plugin: von_karman, sigma_m_s: 1.0, length_m: 200000, seed: 1}
@@ -17,6 +23,7 @@
 
 #include <fmt/format.h>
 
+#include "cs25_design_condition.hpp"
 #include "gustwb/gust_profile.hpp"
 #include "gustwb/plugin_abi.hpp"
 #include "spectral_synthesis.hpp"
@@ -63,6 +70,8 @@ class VonKarman final : public gustwb::GustProfile {
         .unit("c")
         .byDefault(0.0)
         .doc("Body-x position of the turbulence's front at t = 0 from the reference point (x aft)");
+    // The design condition (all five or none): U_sigma for the limit loads U_sigma A-bar.
+    gustwb::gust::addDesignConditionKeys(s, false);
     return s;
   }
 
@@ -72,6 +81,24 @@ class VonKarman final : public gustwb::GustProfile {
         sigma_(p.real("sigma_m_s")),
         L_(p.real("scale_length_m")),
         x_f_(p.real("start_chords")) {
+    const gustwb::ReferenceCondition& r = *context.reference;
+    const bool design = p.has("speed") || p.has("z_mo_m") || p.has("mtow_kg") || p.has("mlw_kg") ||
+                        p.has("mzfw_kg");
+    if (design) {
+      for (const char* key : {"speed", "z_mo_m", "mtow_kg", "mlw_kg", "mzfw_kg"})
+        if (!p.has(key))
+          p.fail(key,
+                 "the design condition needs speed, z_mo_m, mtow_kg, mlw_kg and mzfw_kg "
+                 "together (for U_sigma of CS-25.341(b)(3)); this one is missing");
+      const gustwb::gust::DesignCondition d = gustwb::gust::designCondition(p, r);
+      u_sigma_ =
+          gustwb::gust::referenceTurbulenceIntensity(r.altitude_m) * d.F_g * (d.at_vd ? 0.5 : 1.0);
+      context.log->info(
+          "CS-25.341(b) design turbulence: U_sigma_ref = {:.4g} m/s TAS at {:.0f} m{}, F_g = "
+          "{:.5g} (F_gz {:.5g}, F_gm {:.5g}), U_sigma = {:.5g} m/s TAS",
+          gustwb::gust::referenceTurbulenceIntensity(r.altitude_m), r.altitude_m,
+          d.at_vd ? " (halved at V_D)" : "", d.F_g, d.F_gz, d.F_gm, u_sigma_);
+    }
     const double lambda_min = p.real("shortest_wavelength_chords");  // [c]
     length_ = p.real("length_m") / c_;                               // [c]
     if (length_ < 8.0 * lambda_min)
@@ -125,6 +152,7 @@ class VonKarman final : public gustwb::GustProfile {
     s.phi = [c = c_, V = V_, sigma = sigma_, L = L_](double k) { return phi(k, c, V, sigma, L); };
     s.k_min = k_min_;
     s.k_max = k_max_;
+    s.design_sigma = u_sigma_ / V_;
     return s;
   }
 
@@ -155,6 +183,7 @@ class VonKarman final : public gustwb::GustProfile {
 
   double c_, V_;                                  // chord [m], V_inf [m/s]
   double sigma_, L_;                              // [m/s], [m]
+  double u_sigma_ = 0.0;                          // U_sigma [m/s TAS]; 0: no design condition
   double x_f_;                                    // front at t = 0 [c]
   double length_ = 0.0, dx_ = 0.0, taper_ = 0.0;  // [c]
   double k_min_ = 0.0, k_max_ = 0.0;              // [rad/c]
