@@ -1,11 +1,31 @@
 #include "render/sweep_plots.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <string>
 
 #include "io/history_table.hpp"
 #include "render/line_plot.hpp"
 
 namespace gustwb::render {
+
+namespace {
+
+// A history column as a file name: "root_bending [N m]" -> "root_bending_N_m".
+std::string fileName(const std::string& column) {
+  std::string out;
+  for (char ch : column) {
+    const bool keep = std::isalnum(static_cast<unsigned char>(ch)) || ch == '-';
+    if (keep)
+      out += ch;
+    else if (!out.empty() && out.back() != '_')
+      out += '_';
+  }
+  while (!out.empty() && out.back() == '_') out.pop_back();
+  return out.empty() ? "monitor" : out;
+}
+
+}  // namespace
 
 std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
                                                    const std::vector<SweepRow>& rows,
@@ -46,9 +66,11 @@ std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
     writeLinePlot(p, png);
     written.push_back(png);
   };
-  plot(
-      "sweep_peak.png", "peak |" + sweep.monitor + "|", [](const SweepRow& r) { return r.peak; },
-      false);
+  // The first monitor's peaks in sweep_peak.png, each other's in sweep_peak_<column>.png.
+  for (std::size_t m = 0; m < sweep.monitors.size(); ++m)
+    plot(
+        m == 0 ? "sweep_peak.png" : "sweep_peak_" + fileName(sweep.monitors[m]) + ".png",
+        "peak |" + sweep.monitors[m] + "|", [m](const SweepRow& r) { return r.peak(m); }, false);
   if (!sweep.damping_column.empty()) {
     plot(
         "sweep_damping.png", "damping ratio of " + sweep.damping_column + " [-]",
@@ -61,13 +83,13 @@ std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
     LinePlot p;
     p.title = case_name + ": the critical cases";
     p.x_label = "t [c/V]";
-    p.y_label = sweep.monitor;
+    p.y_label = sweep.monitors.front();
     for (std::size_t k = 0; k < critical.size(); ++k) {
       const io::HistoryTable h = io::HistoryTable::read(critical[k].history);
       Series s;
       s.name = critical[k].label;
       s.colour = seriesColour(k);
-      const auto t = h.column("t [c/V]"), y = h.column(sweep.monitor);
+      const auto t = h.column("t [c/V]"), y = h.column(sweep.monitors.front());
       s.x.assign(t.begin(), t.end());
       s.y.assign(y.begin(), y.end());
       p.series.push_back(std::move(s));

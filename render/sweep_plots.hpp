@@ -1,7 +1,8 @@
-// The plots of a sweep (coupling/sweep.hpp), in RUN_DIR/plots/: sweep_peak.png, the monitored
-// column's peak against the swept key (the envelope of a gust-gradient search), a series a
-// combination of sweep.also; sweep_critical.png, the critical cases' time histories of the
-// monitored column (each combination's, and their confirmations); with a damping column,
+// The plots of a sweep (coupling/sweep.hpp), in RUN_DIR/plots/: sweep_peak.png, the first
+// monitored column's peak against the swept key (the envelope of a gust-gradient search), a
+// series a combination of sweep.also, and sweep_peak_<column>.png each other monitor's;
+// sweep_critical.png, the critical cases' time histories of the first monitored column (each
+// combination's, and their confirmations); with a damping column,
 // sweep_damping.png and sweep_frequency.png against the key (a flutter sweep: where the
 // damping crosses zero).
 #pragma once

@@ -338,7 +338,16 @@ add_test(NAME coupled.wing_gust_3d.history
          COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/runs/wing_gust_3d/history.csv)
 set_tests_properties(coupled.wing_gust_3d.history PROPERTIES
   DEPENDS coupled.wing_gust_3d
-  PASS_REGULAR_EXPRESSION "F1 [[]N[]],CY,Cl,Cn,root_bending [[]N m[]],root_torsion [[]N m[]]\n0,.*\n10,")
+  PASS_REGULAR_EXPRESSION "F1 [[]N[]],CY,Cl,Cn,root_bending [[]N m[]],root_torsion [[]N m[]],bending eta 0[.]5 [[]N m[]],torsion eta 0[.]5 [[]N m[]]\n0,.*\n10,")
+# The monitor station at mid-span (loads.monitor_eta): its bending 1104 N m at step 10 when
+# written (0.20 of the root's 5475 N m: the outer half of a tapered wing), held to a factor of
+# two either way (a station that took the whole wing, or none of it, fails). The faces' own sum
+# is checked to 1e-12 in Wing3d.TheStripsAddUpToTheWingsLoadsAndTheRootMomentsToTheStrips.
+add_test(NAME coupled.wing_gust_3d.station
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/column_range.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/wing_gust_3d/history.csv "bending eta 0.5 [N m]"
+                 552 2209)
+set_tests_properties(coupled.wing_gust_3d.station PROPERTIES DEPENDS coupled.wing_gust_3d)
 # Its flexible twin (issue 16): the wing a clamped plate, the grid deformed by four plate modes
 # every subiteration; the first bending responds to the gust: q2 = 6.49e-5 at step 10 when
 # written, held to a factor of two either way (a lost, doubled or sign-flipped coupling fails).
@@ -358,17 +367,20 @@ set_tests_properties(coupled.wing_gust_3d_flexible.q2 PROPERTIES
 # the pitch-damping sweep finds where the short period's damping crosses zero, against the closed
 # form Cm_q = 2 CL_alpha I_yy / (m c^2) = 3.0912 (see its header: linear interpolation between
 # the cases puts it at 3.0897; 3.085-3.095 is that and the fit's error, 1e-6 in damping).
-# Its 7 scan cases and 9 golden-section ones a gust sense: the critical gradient bracketed in
-# [79.57, 80.22] m (0.8 % of H; a grid at the bracket's 0.65 m over 9-107 m would be 153 cases) about the
-# scan's 80 m (peak dn 1.4948 g), the rows in run order; the down gust's the up gust's mirror.
+# Its 7 scan cases and 9 golden-section ones a gust sense and monitor: dn's critical gradient
+# bracketed in [79.57, 80.22] m (0.8 % of H; a grid at the bracket's 0.65 m over 9-107 m would be
+# 153 cases) about the scan's 80 m (peak dn 1.4948 g); Cm's, searched from every case before it
+# (dn's included), at 78.76 m in [78.75, 78.78] (peak 0.089261): each load its own critical
+# gradient; the rows in run order; the down gust's the up gust's mirror.
 add_test(NAME workflow.files.sst_cs25_sweep
          COMMAND ${CMAKE_COMMAND} -E cat
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/sweep.csv
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/gustwb.log
-                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/plots/sweep_peak.png)
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/plots/sweep_peak.png
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/plots/sweep_peak_Cm.png)
 set_tests_properties(workflow.files.sst_cs25_sweep PROPERTIES
   DEPENDS workflow.run.sst_cs25_sweep
-  PASS_REGULAR_EXPRESSION "case,gust.gradient_m,gust.sense,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]],critical\ncase_01,9,up,0[.]808066[0-9]*,0[.]808066[0-9]*,[0-9.]+,\n.*case_06,80,up,1[.]494758[0-9]*,-1[.]494758[0-9]*,[0-9.]+,yes\n.*case_07,107,up,[0-9.]+,.*case_16,80[.]219[0-9]*,up,1[.]494752[0-9]*,-1[.]494752[0-9]*,[0-9.]+,\ncase_17,9,down,0[.]808066[0-9]*,-0[.]808066[0-9]*,.*case_22,80,down,1[.]494758[0-9]*,1[.]494758[0-9]*,[0-9.]+,yes\n.*case_32,80[.]219[0-9]*,down,1[.]494752[0-9]*,1[.]494752[0-9]*,.*refined [(]gust[.]sense = up[)]: the largest peak [|]dn [[]g[]][|] = 1[.]494[0-9]* at gust[.]gradient_m = 80, bracketed in [[]79[.]574[0-9]*, 80[.]219[0-9]*[]].*refined [(]gust[.]sense = down[)]: the largest peak [|]dn [[]g[]][|] = 1[.]494[0-9]* at gust[.]gradient_m = 80, bracketed in [[]79[.]574[0-9]*, 80[.]219[0-9]*[]]")
+  PASS_REGULAR_EXPRESSION "case,gust.gradient_m,gust.sense,peak [|]dn [[]g[]][|],dn [[]g[]] at peak,t at peak [[]c/V[]],peak [|]Cm[|],Cm at peak,t at peak [[]c/V[]],critical\ncase_01,9,up,0[.]808066[0-9]*,0[.]808066[0-9]*,[0-9.]+,0[.]04852[0-9]*,-0[.]04852[0-9]*,[0-9.]+,\n.*case_06,80,up,1[.]494758[0-9]*,-1[.]494758[0-9]*,[0-9.]+,0[.]08923[0-9]*,0[.]08923[0-9]*,[0-9.]+,dn [[]g[]]\n.*case_07,107,up,[0-9.]+,.*case_16,80[.]219[0-9]*,up,1[.]494752[0-9]*,-1[.]494752[0-9]*,.*case_24,78[.]761[0-9]*,up,1[.]4942[0-9]*,-1[.]4942[0-9]*,[0-9.]+,0[.]089260[0-9]*,0[.]089260[0-9]*,[0-9.]+,Cm\n.*case_26,9,down,0[.]808066[0-9]*,-0[.]808066[0-9]*,.*case_31,80,down,1[.]494758[0-9]*,1[.]494758[0-9]*,[0-9.]+,0[.]08923[0-9]*,-0[.]08923[0-9]*,[0-9.]+,dn [[]g[]]\n.*case_49,78[.]761[0-9]*,down,1[.]4942[0-9]*,1[.]4942[0-9]*,[0-9.]+,0[.]089260[0-9]*,-0[.]089260[0-9]*,[0-9.]+,Cm\n.*refined [(]gust[.]sense = up[)]: the largest peak [|]dn [[]g[]][|] = 1[.]494[0-9]* at gust[.]gradient_m = 80, bracketed in [[]79[.]574[0-9]*, 80[.]219[0-9]*[]].*refined [(]gust[.]sense = up[)]: the largest peak [|]Cm[|] = 0[.]08926[0-9]* at gust[.]gradient_m = 78[.]761[0-9]*, bracketed in [[]78[.]746[0-9]*, 78[.]784[0-9]*[]].*refined [(]gust[.]sense = down[)]: the largest peak [|]dn [[]g[]][|] = 1[.]494[0-9]* at gust[.]gradient_m = 80, bracketed in [[]79[.]574[0-9]*, 80[.]219[0-9]*[]]")
 # The confirmation stage of the CS-25 sweep: the indicial strip model at the critical 80 m and
 # the scan's 60 and 107 m, its peaks against the quasi-steady search's (the strip model's lift
 # lag, stretched by beta^2 = 0.19 at M 0.9, takes 17-31 % off, the most off the shorter gusts).
@@ -377,7 +389,7 @@ add_test(NAME workflow.files.sst_cs25_sweep.confirm
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_cs25_sweep/confirm.csv)
 set_tests_properties(workflow.files.sst_cs25_sweep.confirm PROPERTIES
   DEPENDS workflow.run.sst_cs25_sweep
-  PASS_REGULAR_EXPRESSION "case,model,gust.gradient_m,peak [|]dn [[]g[]][|] search,peak [|]dn [[]g[]][|] confirmed,ratio\nconfirm_1,indicial_strip,60,1[.]362[0-9]*,0[.]943[0-9]*,0[.]692[0-9]*\nconfirm_2,indicial_strip,80,1[.]494[0-9]*,1[.]079[0-9]*,0[.]722[0-9]*\nconfirm_3,indicial_strip,107,1[.]404[0-9]*,1[.]161[0-9]*,0[.]826[0-9]*\n")
+  PASS_REGULAR_EXPRESSION "case,model,gust.gradient_m,peak [|]dn [[]g[]][|] search,peak [|]dn [[]g[]][|] confirmed,ratio,peak [|]Cm[|] search,peak [|]Cm[|] confirmed,ratio\nconfirm_1,indicial_strip,60,1[.]362[0-9]*,0[.]943[0-9]*,0[.]692[0-9]*,0[.]0823[0-9]*,0[.]0858[0-9]*,1[.]04[0-9]*\nconfirm_2,indicial_strip,80,1[.]494[0-9]*,1[.]079[0-9]*,0[.]722[0-9]*,[0-9.]+,[0-9.]+,[0-9.]+\nconfirm_3,indicial_strip,107,1[.]404[0-9]*,1[.]161[0-9]*,0[.]826[0-9]*,[0-9.]+,[0-9.]+,[0-9.]+\n")
 # The section's CS-25 sweep: the quasi-steady search's critical 45 m and the scan's 30 and 60 m
 # confirmed by the strip model and the flow solver (measured ratios to the search: strip 0.862,
 # 0.924, 0.960; cfd 0.874, 0.935, 0.969: the strip model within 1.5 % of the flow solver, both

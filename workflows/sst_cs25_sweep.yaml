@@ -2,12 +2,15 @@
 # free in plunge and pitch, quasi-steady, in the regulation's discrete gusts (cs25_discrete: the
 # design gust velocity U_ref F_g (H / 107 m)^(1/6) at 9000 m and V_C, made true at the case's
 # density) of gradient H = 9 to 107 m: each case into RUN_DIR/case_<n>/, the peak load factor
-# of each in RUN_DIR/sweep.csv and plots/sweep_peak.png, the critical gradient named in the log.
-# The weights and Z_mo are the paper's mass (1950 kg) with an assumed MTOW 2000 kg, MZFW
-# 1900 kg and Z_mo 15000 m (F_g 0.952 at 9000 m). After the scan, nine golden-section cases
-# bracket the critical gradient between the scan's neighbours of its largest peak to 0.8 % of
-# it (79.57-80.22 m: 16 cases a sense, where a grid as fine as the bracket, 0.65 m, over
-# 9-107 m would take 153); then the indicial strip model (Wagner's and Kuessner's lift lag,
+# and pitching moment of each in RUN_DIR/sweep.csv and plots/sweep_peak.png (sweep_peak_Cm.png),
+# each load's critical gradient named in the log (CS-25.341(a)(3): the critical response for each
+# load quantity). The weights and Z_mo are the paper's mass (1950 kg) with an assumed MTOW
+# 2000 kg, MZFW 1900 kg and Z_mo 15000 m (F_g 0.952 at 9000 m). After the scan, nine
+# golden-section cases bracket dn's critical gradient between the scan's neighbours of its
+# largest peak to 0.8 % of it (79.57-80.22 m: 16 cases a sense, where a grid as fine as the
+# bracket, 0.65 m, over 9-107 m would take 153), then nine more Cm's, from every case before
+# (78.75-78.78 m: the pitching moment's critical gust is 1.5 % shorter than the load factor's);
+# 50 cases in about a minute. Then the indicial strip model (Wagner's and Kuessner's lift lag,
 # Prandtl-Glauert's time at M 0.9) confirms the critical case and the scan's values either side of it (RUN_DIR/confirm_<n>/ and
 # confirm.csv: its peaks against the search's, a ladder of fidelity). Both senses of the gust
 # are scanned and searched (sweep.also); the quasi-steady model is linear, so the down gust's
@@ -56,7 +59,7 @@ output:
 sweep:
   key: gust.gradient_m
   values: [9, 18, 30, 45, 60, 80, 107]
-  monitor: "dn [g]"
+  monitor: ["dn [g]", "Cm"]         # each its peak and its own search; dn's is confirmed
   refine_cases: 9
   also:                             # both senses of the gust, each scanned and searched
     gust.sense: [up, down]

@@ -87,6 +87,14 @@ ParamSchema loadsSchema() {
       .unit("-")
       .byDefault(std::vector<double>{0.2, 0.4, 0.6, 0.8, 0.9, 0.95})
       .doc("3D: span stations eta = y / semispan of the Cp cuts in sections.csv");
+  s.realList("monitor_eta")
+      .unit("-")
+      .optional()
+      .doc(
+          "3D, with the geometry's wing: span stations eta = y / semispan whose bending (about "
+          "x) and torsion (about y) moments of the wing outboard, about axes through the local "
+          "quarter chord, go into history.csv each step ('bending eta 0.5 [N m]', 'torsion eta "
+          "0.5 [N m]'), for a sweep to monitor");
   s.path("experiment_cp")
       .optional()
       .doc(
@@ -487,6 +495,25 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
       if (!(eta > 0.0 && eta < 1.0))
         l.fail("section_eta", fmt::format("every station must lie in 0 < eta < 1, found {}", eta));
     span_strips_ = int(l.integer("span_strips"));
+    if (l.has("monitor_eta")) {
+      if (!wing_)
+        l.fail("monitor_eta",
+               "monitor stations need a 3D case with the geometry's wing (its local chords)");
+      for (double eta : l.realList("monitor_eta")) {
+        if (!(eta > 0.0 && eta < 1.0))
+          l.fail("monitor_eta",
+                 fmt::format("every station must lie in 0 < eta < 1, found {}", eta));
+        const double y = eta * wing_->tipY();  // [m]
+        if (y <= wing_->rootY())
+          l.fail("monitor_eta", fmt::format("the station eta {} (y = {:.4g} m) is inboard of the "
+                                            "wing's root (y = {:.4g} m)",
+                                            eta, y, wing_->rootY()));
+        Eigen::Vector3d q = geometry::WingSurface::place(wing_->chordAt(y), 0.25, 0.0);
+        q.y() = y;
+        monitor_eta_.push_back(eta);
+        monitor_points_.push_back(q / reference_.chord);
+      }
+    }
     if (l.has("experiment_cp")) {
       try {
         measured_cp_ =
@@ -839,7 +866,12 @@ void CfdModel::reportCruise(const flow::SteadyResult& r) {
 
 std::vector<std::string> CfdModel::extraLoadNames() const {
   if (!three_d_) return {};
-  return {"CY", "Cl", "Cn", "root_bending [N m]", "root_torsion [N m]"};
+  std::vector<std::string> names = {"CY", "Cl", "Cn", "root_bending [N m]", "root_torsion [N m]"};
+  for (double eta : monitor_eta_) {
+    names.push_back(fmt::format("bending eta {:g} [N m]", eta));
+    names.push_back(fmt::format("torsion eta {:g} [N m]", eta));
+  }
+  return names;
 }
 
 void CfdModel::threeDLoads(flow::Coefficients& k, AeroLoads& loads) const {
@@ -853,6 +885,14 @@ void CfdModel::threeDLoads(flow::Coefficients& k, AeroLoads& loads) const {
   const double c = reference_.chord;
   const double scale = reference_.density * reference_.velocity * reference_.velocity * c * c * c;
   loads.extra = {k.cy, k.c_roll, k.c_yaw, scale * root.bending, scale * root.torsion};
+  // The monitor stations': the wing outboard of each, about its local quarter chord.
+  for (const Eigen::Vector3d& point : monitor_points_) {
+    const flow::RootMoments m =
+        flow::rootMoments(solver_->blocks(), solver_->boundaries(), solver_->freestream(), point,
+                          solver_->viscous(), wing_walls_);
+    loads.extra.push_back(scale * m.bending);
+    loads.extra.push_back(scale * m.torsion);
+  }
 }
 
 void CfdModel::writeSectionCp2d() const {

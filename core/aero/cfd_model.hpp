@@ -109,6 +109,10 @@ class CfdModel final : public AerodynamicModel {
   std::unique_ptr<geometry::WingSurface> wing_;           // the geometry section's wing, or null
   Eigen::Vector3d root_point_ = Eigen::Vector3d::Zero();  // root moments' axes [c]
   std::vector<double> section_eta_{0.2, 0.4, 0.6, 0.8, 0.9, 0.95};
+  // Monitor stations (loads.monitor_eta): eta, and the local quarter chord their bending and
+  // torsion are taken about [c].
+  std::vector<double> monitor_eta_;
+  std::vector<Eigen::Vector3d> monitor_points_;
   int span_strips_ = 0;
   std::vector<std::vector<std::array<double, 3>>>
       measured_cp_;               // per station: x/c, z/c, Cp  // 0: the grid's own rows

@@ -13,6 +13,7 @@
 // others' scratch folders hold.
 #include <algorithm>
 #include <fstream>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -54,18 +55,18 @@ SweepRow summarized(const SweepSettings& sweep, double value,
   SweepRow row;
   row.value = value;
   if (root()) row = summarizeSweepCase(sweep, value, case_dir);
-  std::vector<double> v{
-      row.peak,         row.peak_signed,       row.peak_time, row.has_damping ? 1.0 : 0.0,
-      row.frequency_hz, row.reduced_frequency, row.damping,   row.residual};
+  row.peaks.resize(sweep.monitors.size());
+  std::vector<double> v{row.has_damping ? 1.0 : 0.0, row.frequency_hz, row.reduced_frequency,
+                        row.damping, row.residual};
+  for (const SweepRow::Peak& p : row.peaks) v.insert(v.end(), {p.value, p.at, p.time});
   ranks().broadcast(v);
-  row.peak = v[0];
-  row.peak_signed = v[1];
-  row.peak_time = v[2];
-  row.has_damping = v[3] != 0.0;
-  row.frequency_hz = v[4];
-  row.reduced_frequency = v[5];
-  row.damping = v[6];
-  row.residual = v[7];
+  row.has_damping = v[0] != 0.0;
+  row.frequency_hz = v[1];
+  row.reduced_frequency = v[2];
+  row.damping = v[3];
+  row.residual = v[4];
+  for (std::size_t m = 0; m < row.peaks.size(); ++m)
+    row.peaks[m] = {v[5 + 3 * m], v[6 + 3 * m], v[7 + 3 * m]};
   return row;
 }
 
@@ -132,8 +133,11 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
                 above.begin() + std::ptrdiff_t(std::min(n, above.size())));
   const std::size_t total = sweep.confirm.size() * sorted.size();
   const std::size_t done = options.resume ? casesDone(dir / "confirm.csv") : 0;
-  std::string table = fmt::format("case,model,{},peak |{}| search,peak |{}| confirmed,ratio\n",
-                                  sweep.key, sweep.monitor, sweep.monitor);
+  // The first monitor's peaks and ratio, then each other monitor's.
+  std::string table = fmt::format("case,model,{}", sweep.key);
+  for (const std::string& m : sweep.monitors)
+    table += fmt::format(",peak |{}| search,peak |{}| confirmed,ratio", m, m);
+  table += "\n";
   std::size_t k = 0;
   log->info("confirming the critical {} = {:.9g} and {} value(s) either side with {} model(s)",
             sweep.key, rows[critical].value, n, sweep.confirm.size());
@@ -164,12 +168,16 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
       if (sorted[i] == &rows[critical])
         critical_histories.push_back(
             {fmt::format("{} ({})", model.entry->name, name), case_dir / kHistoryFile});
-      const double ratio = sorted[i]->peak > 0.0 ? confirmed.peak / sorted[i]->peak : 0.0;
-      table += fmt::format("{},{},{:.9g},{:.9g},{:.9g},{:.6g}\n", name, model.entry->name, value,
-                           sorted[i]->peak, confirmed.peak, ratio);
-      log->info("  {} = {:.6g}: peak |{}| {:.6g} with '{}' against {:.6g} searched (ratio {:.4f})",
-                sweep.key, value, sweep.monitor, confirmed.peak, model.entry->name, sorted[i]->peak,
-                ratio);
+      table += fmt::format("{},{},{:.9g}", name, model.entry->name, value);
+      for (std::size_t m = 0; m < sweep.monitors.size(); ++m) {
+        const double searched = sorted[i]->peak(m), peak = confirmed.peak(m);
+        const double ratio = searched > 0.0 ? peak / searched : 0.0;
+        table += fmt::format(",{:.9g},{:.9g},{:.6g}", searched, peak, ratio);
+        log->info(
+            "  {} = {:.6g}: peak |{}| {:.6g} with '{}' against {:.6g} searched (ratio {:.4f})",
+            sweep.key, value, sweep.monitors[m], peak, model.entry->name, searched, ratio);
+      }
+      table += "\n";
       if (k >= done) writeTable(dir / "confirm.csv", table, "the confirmation table");
     }
   writeTable(dir / "confirm.csv", table, "the confirmation table");
@@ -254,7 +262,8 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
             fmt::join(sweep.values, ", "));
   std::vector<SweepRow> rows;
   const auto combinations = sweep.combinations();
-  const std::size_t per_combination = sweep.values.size() + std::size_t(sweep.refine_cases);
+  const std::size_t per_combination =
+      sweep.values.size() + std::size_t(sweep.refine_cases) * sweep.monitors.size();
   const std::size_t total = combinations.size() * per_combination;
   // Case k at value, in combination c of sweep.also: run it (or resume it, or take it as done),
   // then its row; a status other than kExitOk stops the sweep.
@@ -295,49 +304,64 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
       if (const int status = runScanCase(rows.size(), c, sweep.values[k], false); status != kExitOk)
         return status;
     if (sweep.refine_cases <= 0) continue;
-    // The critical value found, not gridded: golden-section steps inside the bracket of the
-    // scan's largest peak and its neighbours (a < m < b, the peak at m the largest): the larger
-    // side is split 0.381966 of its length from m; the larger of the new point and m is the
-    // bracket's middle after.
-    std::size_t k = 0;
-    for (std::size_t i = 0; i < sweep.values.size(); ++i)
-      if (rows[first + i].peak > rows[first + k].peak) k = i;
-    if (k == 0 || k + 1 == sweep.values.size()) {
-      log->warn(
-          "the scan's largest peak{} is at its end ({} = {:.9g}): no bracket to refine; widen "
-          "sweep.values",
-          also_text, sweep.key, sweep.values[k]);
-      continue;
-    }
-    double a = sweep.values[k - 1], m = sweep.values[k], b = sweep.values[k + 1];
-    double peak = rows[first + k].peak;
-    for (long r = 0; r < sweep.refine_cases; ++r) {
-      const bool right = b - m > m - a;
-      const double x = right ? m + 0.381966 * (b - m) : m - 0.381966 * (m - a);
-      if (const int status = runScanCase(rows.size(), c, x, true); status != kExitOk) return status;
-      if (rows.back().peak > peak) {
-        (right ? a : b) = m;
-        m = x;
-        peak = rows.back().peak;
-      } else {
-        (right ? b : a) = x;
+    // The critical value found, not gridded, for each monitor in turn: golden-section steps
+    // inside the bracket of the largest peak so far of this combination's cases (the scan's, and
+    // the searches' before: with one monitor, the scan's) and its neighbours by value (a < m < b,
+    // the peak at m the largest): the larger side is split 0.381966 of its length from m; the
+    // larger of the new point and m is the bracket's middle after.
+    for (std::size_t mi = 0; mi < sweep.monitors.size(); ++mi) {
+      const std::string& monitor = sweep.monitors[mi];
+      std::vector<std::size_t> by_value(rows.size() - first);
+      std::iota(by_value.begin(), by_value.end(), first);
+      std::stable_sort(by_value.begin(), by_value.end(),
+                       [&](std::size_t p, std::size_t q) { return rows[p].value < rows[q].value; });
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < by_value.size(); ++i)
+        if (rows[by_value[i]].peak(mi) > rows[by_value[k]].peak(mi)) k = i;
+      if (k == 0 || k + 1 == by_value.size()) {
+        log->warn(
+            "the largest peak |{}|{} is at the scan's end ({} = {:.9g}): no bracket to refine; "
+            "widen sweep.values",
+            monitor, also_text, sweep.key, rows[by_value[k]].value);
+        continue;
       }
+      double a = rows[by_value[k - 1]].value, m = rows[by_value[k]].value,
+             b = rows[by_value[k + 1]].value;
+      double peak = rows[by_value[k]].peak(mi);
+      for (long r = 0; r < sweep.refine_cases; ++r) {
+        const bool right = b - m > m - a;
+        const double x = right ? m + 0.381966 * (b - m) : m - 0.381966 * (m - a);
+        if (const int status = runScanCase(rows.size(), c, x, true); status != kExitOk)
+          return status;
+        if (rows.back().peak(mi) > peak) {
+          (right ? a : b) = m;
+          m = x;
+          peak = rows.back().peak(mi);
+        } else {
+          (right ? b : a) = x;
+        }
+      }
+      log->info(
+          "refined{}: the largest peak |{}| = {:.6g} at {} = {:.6g}, bracketed in [{:.6g}, "
+          "{:.6g}]",
+          also_text, monitor, peak, sweep.key, m, a, b);
     }
-    log->info(
-        "refined{}: the largest peak |{}| = {:.6g} at {} = {:.6g}, bracketed in [{:.6g}, "
-        "{:.6g}]",
-        also_text, sweep.monitor, peak, sweep.key, m, a, b);
   }
   writeTable(dir / "sweep.csv", sweepTable(sweep, rows), "the sweep table");
+  // Each monitor's critical case over the whole sweep; the first monitor's is confirmed.
   std::size_t critical = 0;
-  for (std::size_t k = 0; k < rows.size(); ++k)
-    if (rows[k].peak > rows[critical].peak) critical = k;
-  std::string critical_also;
-  for (std::size_t d = 0; d < sweep.also.size(); ++d)
-    critical_also += fmt::format(", {} = {}", sweep.also[d].key, rows[critical].also[d]);
-  log->info("sweep done: the largest peak |{}| = {:.6g} at {} = {:.9g}{} (case {}); wrote {}",
-            sweep.monitor, rows[critical].peak, sweep.key, rows[critical].value, critical_also,
-            critical + 1, (dir / "sweep.csv").string());
+  for (std::size_t mi = 0; mi < sweep.monitors.size(); ++mi) {
+    std::size_t top = 0;
+    for (std::size_t k = 0; k < rows.size(); ++k)
+      if (rows[k].peak(mi) > rows[top].peak(mi)) top = k;
+    std::string top_also;
+    for (std::size_t d = 0; d < sweep.also.size(); ++d)
+      top_also += fmt::format(", {} = {}", sweep.also[d].key, rows[top].also[d]);
+    log->info("sweep done: the largest peak |{}| = {:.6g} at {} = {:.9g}{} (case {}); wrote {}",
+              sweep.monitors[mi], rows[top].peak(mi), sweep.key, rows[top].value, top_also, top + 1,
+              (dir / "sweep.csv").string());
+    if (mi == 0) critical = top;
+  }
   if (!sweep.damping_column.empty()) {
     if (const auto zero = zeroDampingCrossing(rows))
       log->info(
@@ -355,7 +379,7 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
   for (const auto& combination : combinations) {
     const SweepRow* top = nullptr;
     for (const SweepRow& r : rows)
-      if (r.also == combination && (!top || r.peak > top->peak)) top = &r;
+      if (r.also == combination && (!top || r.peak() > top->peak())) top = &r;
     if (!top) continue;
     std::string label = fmt::format("{} ({}, {} = {:.6g}", wf.aerodynamics.entry->name,
                                     top->case_name, sweep.key, top->value);

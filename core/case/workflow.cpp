@@ -1,5 +1,6 @@
 #include "case/workflow.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -129,8 +130,6 @@ ParamSchema sweepSchema() {
       "The workflow key the sweep varies, as --set names it (gust.gradient_chords, "
       "reference.altitude_m, aerodynamics.cm_q_per_rad)");
   s.realList("values").required().doc("Its values, one case each (RUN_DIR/case_<n>/), in order");
-  s.string("monitor").required().doc(
-      "A history column whose peak |x| each case reports in RUN_DIR/sweep.csv (\"dn [g]\")");
   s.string("damping_column")
       .optional()
       .doc(
@@ -271,6 +270,44 @@ std::vector<SweepSettings::Dimension> readSweepDimensions(const io::YamlNode& sw
       d.values.push_back(item.scalar);
     }
     out.push_back(std::move(d));
+  }
+  return out;
+}
+
+// sweep.monitor: one history column ("dn [g]") or a list of them, each with its peak in
+// sweep.csv and its own search (the first the one the confirmation follows).
+std::vector<std::string> readSweepMonitors(const io::YamlNode& sweep, Diagnostics& diagnostics) {
+  std::vector<std::string> out;
+  const io::YamlNode* node = sweep.find("monitor");
+  const char* expected =
+      "a history column whose peak |x| each case reports and searches (\"dn [g]\"), or a list "
+      "of them (the first the one sweep.confirm_with follows)";
+  if (!node) {
+    diagnostics.error(sweep.where, "sweep.monitor",
+                      std::string("missing required key: ") + expected);
+    return out;
+  }
+  const bool list = node->kind == io::YamlNode::Kind::Sequence;
+  if (!list && node->kind != io::YamlNode::Kind::Scalar) {
+    diagnostics.error(node->where, "sweep.monitor",
+                      std::string("expected ") + expected + ", found " + node->describe());
+    return out;
+  }
+  if (list && node->items.empty())
+    diagnostics.error(node->where, "sweep.monitor",
+                      std::string("expected ") + expected + ", found an empty list");
+  for (const io::YamlNode& item : list ? node->items : std::vector<io::YamlNode>{*node}) {
+    if (item.kind != io::YamlNode::Kind::Scalar || item.scalar.empty()) {
+      diagnostics.error(item.where, "sweep.monitor",
+                        "expected a history column's name, found " + item.describe());
+      continue;
+    }
+    if (std::find(out.begin(), out.end(), item.scalar) != out.end()) {
+      diagnostics.error(item.where, "sweep.monitor",
+                        "expected each column once, found '" + item.scalar + "' twice");
+      continue;
+    }
+    out.push_back(item.scalar);
   }
   return out;
 }
@@ -495,8 +532,9 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
   if (const io::YamlNode* sweep_node = root.find("sweep")) {
     wf.sweep_params =
         validateSection(sweepSchema(), sweep_node, SectionRef{"sweep", "", sweep_node->where},
-                        base_dir, diagnostics, {"confirm_with", "also"});
+                        base_dir, diagnostics, {"confirm_with", "also", "monitor"});
     if (sweep_node->isMap()) wf.sweep.also = readSweepDimensions(*sweep_node, diagnostics);
+    if (sweep_node->isMap()) wf.sweep.monitors = readSweepMonitors(*sweep_node, diagnostics);
     if (sweep_node->isMap())
       wf.sweep.confirm = selectModels(*sweep_node, "confirm_with", "sweep.confirm_with", registry,
                                       base_dir, diagnostics);
@@ -507,7 +545,6 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
       wf.sweep.present = true;
       wf.sweep.key = wf.sweep_params.string("key");
       wf.sweep.values = wf.sweep_params.realList("values");
-      wf.sweep.monitor = wf.sweep_params.string("monitor");
       if (wf.sweep_params.has("damping_column"))
         wf.sweep.damping_column = wf.sweep_params.string("damping_column");
       wf.sweep.damping_from = wf.sweep_params.real("damping_from_chords");
@@ -688,6 +725,10 @@ std::string resolvedYaml(const Workflow& wf) {
   writeSection(out, "parallel", parallelSchema(), wf.parallel_params);
   if (wf.sweep.present) {
     writeSection(out, "sweep", sweepSchema(), wf.sweep_params);
+    out << "  monitor: [";
+    for (std::size_t k = 0; k < wf.sweep.monitors.size(); ++k)
+      out << (k ? ", " : "") << formatValue(wf.sweep.monitors[k]);
+    out << "]\n";
     if (!wf.sweep.also.empty()) {
       out << "  also:\n";
       for (const auto& d : wf.sweep.also) {

@@ -56,7 +56,9 @@ struct SweepSettings {
   bool present = false;
   std::string key;             // a workflow path, as --set names it: "gust.gradient_chords"
   std::vector<double> values;  // one case each, in this order
-  std::string monitor;         // a history column: its peak |x| a case, "dn [g]"
+  // History columns, each with its peak |x| a case and its own search for the critical value
+  // ("dn [g]", "root_bending [N m]"); the first is the one the confirmation stage follows.
+  std::vector<std::string> monitors;
   std::string damping_column;  // empty: none
   double damping_from = 0.0;   // [c/V]: the window of the damping fit starts here
   long long refine_cases = 0;  // golden-section cases after the scan, about its largest peak

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "dynamics/history_damping.hpp"
 #include "io/history_table.hpp"
@@ -20,15 +21,14 @@ SweepRow summarizeSweepCase(const SweepSettings& sweep, double value,
                             const std::filesystem::path& case_dir) {
   const io::HistoryTable table = io::HistoryTable::read(case_dir / kHistoryFile);
   const auto t = table.column("t [c/V]");
-  const auto y = table.column(sweep.monitor);
   SweepRow row;
   row.value = value;
-  for (std::size_t k = 0; k < y.size(); ++k)
-    if (std::abs(y[k]) > row.peak) {
-      row.peak = std::abs(y[k]);
-      row.peak_signed = y[k];
-      row.peak_time = t[k];
-    }
+  for (const std::string& monitor : sweep.monitors) {
+    const auto y = table.column(monitor);
+    SweepRow::Peak& p = row.peaks.emplace_back();
+    for (std::size_t k = 0; k < y.size(); ++k)
+      if (std::abs(y[k]) > p.value) p = {std::abs(y[k]), y[k], t[k]};
+  }
   if (!sweep.damping_column.empty()) {
     const auto d =
         dynamics::historyDamping(table, sweep.damping_column, sweep.damping_from, std::nullopt);
@@ -65,26 +65,29 @@ std::optional<DampingCrossing> zeroDampingCrossing(const std::vector<SweepRow>& 
 std::string sweepTable(const SweepSettings& sweep, const std::vector<SweepRow>& rows) {
   std::string out = "case," + sweep.key;
   for (const auto& d : sweep.also) out += "," + d.key;
-  out += fmt::format(",peak |{}|,{} at peak,t at peak [c/V]", sweep.monitor, sweep.monitor);
+  for (const std::string& m : sweep.monitors)
+    out += fmt::format(",peak |{}|,{} at peak,t at peak [c/V]", m, m);
   if (!sweep.damping_column.empty())
     out +=
         fmt::format(",frequency of {} [Hz],f c/V,damping ratio,fit residual", sweep.damping_column);
   out += ",critical\n";
-  // The envelope's critical case: the largest peak of each combination of sweep.also.
-  std::vector<bool> critical(rows.size(), false);
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    bool largest = true;
-    for (std::size_t j = 0; j < rows.size() && largest; ++j)
-      if (rows[j].also == rows[k].also &&
-          (rows[j].peak > rows[k].peak || (rows[j].peak == rows[k].peak && j < k)))
-        largest = false;
-    critical[k] = largest;
-  }
+  // The envelope's critical cases: a monitor's largest peak in each combination of sweep.also.
+  std::vector<std::vector<std::string>> critical(rows.size());
+  for (std::size_t m = 0; m < sweep.monitors.size(); ++m)
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      bool largest = true;
+      for (std::size_t j = 0; j < rows.size() && largest; ++j)
+        if (rows[j].also == rows[k].also &&
+            (rows[j].peak(m) > rows[k].peak(m) || (rows[j].peak(m) == rows[k].peak(m) && j < k)))
+          largest = false;
+      if (largest) critical[k].push_back(sweep.monitors[m]);
+    }
   for (std::size_t k = 0; k < rows.size(); ++k) {
     const SweepRow& r = rows[k];
     out += fmt::format("{},{:.9g}", sweepCaseName(k, rows.size()), r.value);
     for (const auto& v : r.also) out += "," + v;
-    out += fmt::format(",{:.9g},{:.9g},{:.9g}", r.peak, r.peak_signed, r.peak_time);
+    for (const SweepRow::Peak& p : r.peaks)
+      out += fmt::format(",{:.9g},{:.9g},{:.9g}", p.value, p.at, p.time);
     if (!sweep.damping_column.empty()) {
       if (r.has_damping)
         out += fmt::format(",{:.9g},{:.9g},{:.9g},{:.3e}", r.frequency_hz, r.reduced_frequency,
@@ -92,7 +95,12 @@ std::string sweepTable(const SweepSettings& sweep, const std::vector<SweepRow>& 
       else
         out += ",,,,";
     }
-    out += critical[k] ? ",yes\n" : ",\n";
+    if (critical[k].empty())
+      out += ",\n";
+    else if (sweep.monitors.size() == 1)
+      out += ",yes\n";
+    else
+      out += fmt::format(",{}\n", fmt::join(critical[k], "; "));
   }
   return out;
 }

@@ -1,4 +1,4 @@
-// What a sweep reports (case/workflow.hpp's SweepSettings): per case, the peak of the monitored
+// What a sweep reports (case/workflow.hpp's SweepSettings): per case, the peak of each monitored
 // history column and, with a damping column, the frequency and damping ratio of its least
 // damped oscillating mode (the matrix pencil of the column after damping_from_chords; modes of
 // less than 1e-3 of the largest amplitude are the fit's noise and are passed over); over the
@@ -21,9 +21,14 @@ struct SweepRow {
   double value = 0.0;             // the swept key's value
   bool refined = false;           // a golden-section case (not one of the scan's values)
   std::string case_name;          // its run directory in the sweep's (case_07)
-  double peak = 0.0;              // max |monitor| over the history
-  double peak_signed = 0.0;       // the monitor there
-  double peak_time = 0.0;         // [c/V]
+  struct Peak {
+    double value = 0.0;  // max |monitor| over the history
+    double at = 0.0;     // the monitor there (signed)
+    double time = 0.0;   // [c/V]
+  };
+  std::vector<Peak> peaks;  // one a monitor (SweepSettings::monitors), in order
+  // The peak of monitor m (0: the first, which the confirmation follows).
+  double peak(std::size_t m = 0) const { return m < peaks.size() ? peaks[m].value : 0.0; }
   bool has_damping = false;
   double frequency_hz = 0.0, reduced_frequency = 0.0, damping = 0.0, residual = 0.0;
 };
@@ -42,8 +47,10 @@ struct DampingCrossing {
 };
 std::optional<DampingCrossing> zeroDampingCrossing(const std::vector<SweepRow>& rows);
 
-// sweep.csv: a row a case, the header naming the key and the columns; the last, critical, says
-// "yes" at the largest peak of each combination of sweep.also (the envelope's critical case).
+// sweep.csv: a row a case, the header naming the key and the columns (a peak, its signed value
+// and its time a monitor); the last, critical, marks the largest peak of each combination of
+// sweep.also (the envelope's critical case): "yes" with one monitor, else the monitors it is
+// critical for, joined by "; ".
 std::string sweepTable(const SweepSettings& sweep, const std::vector<SweepRow>& rows);
 
 }  // namespace gustwb

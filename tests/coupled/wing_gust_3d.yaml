@@ -1,6 +1,7 @@
 # A 3D coupled run: the ONERA M6 planform (NACA thickness) free in plunge, flying into a 1-cos
 # gust, 10 steps on the coarse C-H grid: the direct coupling of Eqs. 2 and 6 in 3D, and the
-# root bending and torsion columns of history.csv (tests/CMakeLists.txt checks both).
+# root bending and torsion columns of history.csv, and those of a monitor station at mid-span
+# (tests/CMakeLists.txt checks both).
 case: wing_gust_3d
 reference:
   mach: 0.8395
@@ -22,6 +23,7 @@ aerodynamics:
   multigrid_levels: 3
   residual_drop: 4
   cfl: 50
+  loads: {monitor_eta: [0.5]}       # the bending and torsion at mid-span, each step
 structure:
   plugin: rigid_plunge
   mass_kg: 100

@@ -49,18 +49,17 @@ TEST_P(WorkflowErrors, ReportsExactlyTheExpectedDiagnostics) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Files, WorkflowErrors,
-                         ::testing::Values("unknown_key", "wrong_type", "out_of_range",
-                                           "missing_required", "duplicate_key", "unknown_plugin",
-                                           "unknown_section", "many_errors", "harmonic_k_and_omega",
-                                           "missing_section", "bad_case_name", "mode_file_missing",
-                                           "geometry_errors", "wing_grid_without_geometry",
-                                           "grid_key_of_another_generator", "cgns_missing",
-                                           "output_too_large", "nastran_without_bulk_data",
-                                           "plate_without_geometry", "compare_with_twice",
-                                           "strip_supersonic", "sweep_also_bad",
-                                           "cp_range_reversed", "parallel_threads_zero"),
-                         [](const auto& info) { return test::gtestName(info.param); });
+INSTANTIATE_TEST_SUITE_P(
+    Files, WorkflowErrors,
+    ::testing::Values("unknown_key", "wrong_type", "out_of_range", "missing_required",
+                      "duplicate_key", "unknown_plugin", "unknown_section", "many_errors",
+                      "harmonic_k_and_omega", "missing_section", "bad_case_name",
+                      "mode_file_missing", "geometry_errors", "wing_grid_without_geometry",
+                      "grid_key_of_another_generator", "cgns_missing", "output_too_large",
+                      "nastran_without_bulk_data", "plate_without_geometry", "compare_with_twice",
+                      "strip_supersonic", "sweep_also_bad", "sweep_monitor_bad",
+                      "cp_range_reversed", "parallel_threads_zero"),
+    [](const auto& info) { return test::gtestName(info.param); });
 
 }  // namespace
 }  // namespace gustwb

@@ -40,7 +40,7 @@ TEST(Sweep, SummarisesPeaksAndFindsWhereTheDampingCrossesZero) {
   sweep.present = true;
   sweep.key = "reference.altitude_m";
   sweep.values = {1000, 2000, 3000};
-  sweep.monitor = "dn [g]";
+  sweep.monitors = {"dn [g]"};
   sweep.damping_column = "q2 [-]";
   sweep.damping_from = 10.0;
   const double zetas[3] = {0.03, 0.01, -0.01};
@@ -53,9 +53,10 @@ TEST(Sweep, SummarisesPeaksAndFindsWhereTheDampingCrossesZero) {
   EXPECT_EQ(sweepCaseName(0, 3), "case_1");
   EXPECT_EQ(sweepCaseName(9, 12), "case_10");
   EXPECT_EQ(sweepCaseName(0, 12), "case_01");
-  EXPECT_NEAR(rows[0].peak, 1.5, 1e-12);  // |x| at its largest, the sign kept beside
-  EXPECT_NEAR(rows[0].peak_signed, -1.5, 1e-12);
-  EXPECT_NEAR(rows[0].peak_time, 5.0, 1e-12);
+  ASSERT_EQ(rows[0].peaks.size(), 1u);
+  EXPECT_NEAR(rows[0].peak(), 1.5, 1e-12);  // |x| at its largest, the sign kept beside
+  EXPECT_NEAR(rows[0].peaks[0].at, -1.5, 1e-12);
+  EXPECT_NEAR(rows[0].peaks[0].time, 5.0, 1e-12);
   for (std::size_t k = 0; k < 3; ++k) {
     ASSERT_TRUE(rows[k].has_damping);
     EXPECT_NEAR(rows[k].frequency_hz, 3.0, 1e-6) << k;  // the least damped of the two modes
@@ -76,12 +77,44 @@ TEST(Sweep, SummarisesPeaksAndFindsWhereTheDampingCrossesZero) {
   EXPECT_FALSE(zeroDampingCrossing(rows).has_value());
 }
 
+// Two monitors: a peak, its value and time each, in the monitors' order; the critical column names
+// the monitors whose largest peak a case holds (a tie to the earlier case).
+TEST(Sweep, EveryMonitorHasItsPeaksAndItsCriticalCase) {
+  test::TempDir tmp;
+  SweepSettings sweep;
+  sweep.key = "gust.gradient_chords";
+  sweep.values = {1, 2, 3};
+  sweep.monitors = {"dn [g]", "q2 [-]"};
+  std::vector<SweepRow> rows;
+  const double peaks[3] = {0.5, 2.0, -1.0};
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto dir = tmp.path() / sweepCaseName(k, 3);
+    writeCase(dir, peaks[k], 0.02);
+    rows.push_back(summarizeSweepCase(sweep, sweep.values[k], dir));
+  }
+  ASSERT_EQ(rows[1].peaks.size(), 2u);
+  EXPECT_NEAR(rows[1].peak(0), 2.0, 1e-12);
+  EXPECT_NEAR(rows[2].peaks[0].at, -1.0, 1e-12);
+  // q2 is the same damped cosine in every case: its largest |x| at its start, t = 10 c/V.
+  EXPECT_NEAR(rows[0].peak(1), 1.0 + 0.3 * std::cos(1.0), 1e-9);
+  EXPECT_NEAR(rows[0].peaks[1].time, 10.0, 1e-12);
+  EXPECT_EQ(rows[2].peak(1), rows[0].peak(1));
+  const std::string table = sweepTable(sweep, rows);
+  EXPECT_THAT(table, ::testing::StartsWith(
+                         "case,gust.gradient_chords,peak |dn [g]|,dn [g] at peak,t at peak [c/V],"
+                         "peak |q2 [-]|,q2 [-] at peak,t at peak [c/V],critical\n"
+                         "case_1,1,0.5,0.5,5,"));
+  EXPECT_THAT(table, ::testing::HasSubstr(",q2 [-]\ncase_2,2,2,2,5,"));   // case_1: q2's
+  EXPECT_THAT(table, ::testing::HasSubstr(",dn [g]\ncase_3,3,1,-1,5,"));  // case_2: dn's
+  EXPECT_THAT(table, ::testing::EndsWith(",\n"));                         // case_3: none
+}
+
 TEST(Sweep, AMissingColumnIsNamedWithItsFile) {
   test::TempDir tmp;
   writeCase(tmp.path(), 1.0, 0.02);
   SweepSettings sweep;
   sweep.key = "gust.gradient_chords";
-  sweep.monitor = "dn";
+  sweep.monitors = {"dn"};
   try {
     summarizeSweepCase(sweep, 1.0, tmp.path());
     FAIL() << "accepted";

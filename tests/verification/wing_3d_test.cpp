@@ -3,6 +3,7 @@
 // blocks with interfaces between them, and mirrored into a full model; and the 3D loads of a
 // solved wing add up (the strips of spanload.csv to the total, the root moments to the strips).
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <numbers>
@@ -126,6 +127,18 @@ TEST(Wing3d, TheStripsAddUpToTheWingsLoadsAndTheRootMomentsToTheStrips) {
                                        Eigen::Vector3d::Zero());
   EXPECT_NEAR(root.bending, bending, 1e-12 * std::abs(bending));
   EXPECT_NEAR(moment.x(), root.bending, 1e-12 * std::abs(bending));
+  // A monitor station's moments (loads.monitor_eta): the faces outboard of y = 0.75 about an axis
+  // through (0.3, 0.75, 0.02), against the faces' own sum; less than the root's.
+  const Eigen::Vector3d station(0.3, 0.75, 0.02);
+  Eigen::Vector3d outboard = Eigen::Vector3d::Zero();
+  for (const auto& w : walls)
+    if (w.centre.y() > station.y()) outboard += (w.centre - station).cross(w.force);
+  const RootMoments at =
+      rootMoments(solver.blocks(), solver.boundaries(), solver.freestream(), station);
+  EXPECT_NEAR(at.bending, outboard.x(), 1e-12 * std::abs(outboard.x()));
+  EXPECT_NEAR(at.torsion, outboard.y(), 1e-12 * std::abs(outboard.y()));
+  EXPECT_GT(at.bending, 0.0);
+  EXPECT_LT(at.bending, 0.5 * root.bending);
   // The lift acts outboard of the root (positive bending of the port wing) and the cut at
   // mid-span finds both surfaces, suction above.
   EXPECT_GT(root.bending, 0.0);
