@@ -6,7 +6,11 @@
 // between samples (at lambda_min that keeps sinc^2(pi/16) = 98.7 % of the variance). It starts
 // at the front (s = -x_f) and ends length_m later, each end ramped in by a half cosine over
 // 2 lambda_min so that the gust stays continuous. The vertical component always, the lateral
-// one (the same spectrum, its own random numbers) when asked; uniform along the span.
+// one (the same spectrum, its own random numbers) when asked; uniform along the span, or, with
+// span_m, the vertical one varying along it too: a plane field of the spectrum over the
+// horizontal plane (von_karman_spectrum.hpp, synthesisePlane), periodic across 4 span_m in
+// span_samples rows, bilinear between samples, so that points at |y| <= span_m see the spanwise
+// coherence of isotropic turbulence and every line y = const the line's spectrum.
 //
 // With the design condition (speed, Z_mo and the weights, as the discrete gust's), the limit
 // turbulence intensity U_sigma = U_sigma_ref F_g of CS-25.341(b)(3) (TAS; half at V_D,
@@ -65,7 +69,16 @@ class VonKarman final : public gustwb::GustProfile {
     s.integer("seed").unit("-").byDefault(1).atLeast(0).doc(
         "Seed of the random numbers: the same seed gives the same gust");
     s.boolean("lateral").byDefault(false).doc(
-        "Also a lateral component v (the same spectrum, independent of w)");
+        "Also a lateral component v (the same spectrum, independent of w; uniform along the span)");
+    s.real("span_m").unit("m").optional().above(0.0).doc(
+        "The vertical component varies along the span too, for points at |y| <= span_m (a "
+        "plane field, periodic across 4 span_m): a wing's spanwise coherence");
+    s.integer("span_samples")
+        .unit("-")
+        .byDefault(32)
+        .atLeast(4)
+        .atMost(1024)
+        .doc("With span_m: rows of the plane field across its period, a power of two");
     s.real("start_chords")
         .unit("c")
         .byDefault(0.0)
@@ -119,14 +132,40 @@ class VonKarman final : public gustwb::GustProfile {
     taper_ = 2.0 * lambda_min;
     const vk::SynthesisGrid grid{N, dx_, k_max_};
     const auto seed = std::uint64_t(p.integer("seed"));
-    w_ = vk::synthesise([this](double k) { return phi(k); }, grid, 2 * seed);
+    if (p.has("span_m")) {
+      const auto rows = std::size_t(p.integer("span_samples"));
+      if ((rows & (rows - 1)) != 0)
+        p.fail("span_samples", fmt::format("expected a power of two, found {}", rows));
+      if (N * rows > kMaxSamples)
+        p.fail("span_samples",
+               fmt::format("{} rows of {} samples are more than the {} allowed: fewer rows, a "
+                           "shorter length_m or a longer shortest_wavelength_chords",
+                           rows, N, kMaxSamples));
+      rows_ = rows;
+      dy_ = 4.0 * p.real("span_m") / c_ / double(rows);  // [c]
+      // phi2 varies in k2 over sqrt(k1^2 + 1 / (a L)^2) [rad/c].
+      const double k_L = c_ / (vk::kA * L_);
+      plane_ = vk::synthesisePlane([this](double k1, double k2) { return phi2(k1, k2); },
+                                   [k_L](double k1) { return std::hypot(k1, k_L); }, grid, rows,
+                                   dy_, 2 * seed);
+    }
+    // The line (or, with the plane, only its length: the plane holds the field).
+    w_ = plane_.empty() ? vk::synthesise([this](double k) { return phi(k); }, grid, 2 * seed)
+                        : std::vector<double>(N, 0.0);
     if (p.boolean("lateral"))
       v_ = vk::synthesise([this](double k) { return phi(k); }, grid, 2 * seed + 1);
     w_.resize(std::size_t(std::floor(length_ / dx_)) + 1);
     for (std::size_t j = 0; j < w_.size(); ++j) {
       w_[j] *= ramp(double(j) * dx_);
-      peak_ = std::max(peak_, std::abs(w_[j]));
+      if (plane_.empty()) peak_ = std::max(peak_, std::abs(w_[j]));
     }
+    for (std::size_t l = 0; l < rows_; ++l)
+      for (std::size_t j = 0; j < N; ++j) {
+        double& w = plane_[l * N + j];
+        w = j < w_.size() ? w * ramp(double(j) * dx_) : 0.0;
+        peak_ = std::max(peak_, std::abs(w));
+      }
+    n_ = N;
     if (!v_.empty()) {
       v_.resize(w_.size());
       for (std::size_t j = 0; j < v_.size(); ++j) v_[j] *= ramp(double(j) * dx_);
@@ -138,7 +177,7 @@ class VonKarman final : public gustwb::GustProfile {
       const double x = query.s[i] + x_f_;  // into the field [c]
       out.u[i] = 0.0;
       out.v[i] = v_.empty() ? 0.0 : sample(v_, x);
-      out.w[i] = sample(w_, x);
+      out.w[i] = plane_.empty() ? sample(w_, x) : samplePlane(x, query.y[i]);
     }
   }
 
@@ -162,6 +201,30 @@ class VonKarman final : public gustwb::GustProfile {
     return vk::transversePsd(k / c, sigma, L) / (c * V * V);
   }
   double phi(double k) const { return phi(k, c_, V_, sigma_, L_); }
+  // The plane's two-sided phi2(k1, k2) [V_inf^2 per (rad/c)^2] at k = Omega c.
+  double phi2(double k1, double k2) const {
+    return vk::verticalPlanePsd(k1 / c_, k2 / c_, sigma_, L_) / (c_ * c_ * V_ * V_);
+  }
+
+  // Bilinear in the plane; y periodic across rows_ dy_ (centred on y = 0); zero outside the
+  // record along x [V_inf].
+  double samplePlane(double x, double y_chords) const {
+    if (!(x >= 0.0)) return 0.0;
+    const double j = x / dx_;
+    const auto j0 = std::size_t(j);
+    if (j0 + 1 >= w_.size()) return 0.0;
+    const double t = j - double(j0);
+    const double period = double(rows_) * dy_;
+    double yy = std::fmod(y_chords + 0.5 * period, period);
+    if (yy < 0.0) yy += period;
+    const double l = yy / dy_;
+    const auto l0 = std::min(std::size_t(l), rows_ - 1);
+    const std::size_t l1 = (l0 + 1) % rows_;
+    const double u = l - double(l0);
+    auto at = [&](std::size_t row, std::size_t col) { return plane_[row * n_ + col]; };
+    return (1.0 - u) * ((1.0 - t) * at(l0, j0) + t * at(l0, j0 + 1)) +
+           u * ((1.0 - t) * at(l1, j0) + t * at(l1, j0 + 1));
+  }
 
   // The half-cosine ramp in at the front and out at the end of the record [-].
   double ramp(double x) const {
@@ -189,6 +252,9 @@ class VonKarman final : public gustwb::GustProfile {
   double k_min_ = 0.0, k_max_ = 0.0;              // [rad/c]
   double peak_ = 0.0;                             // [V_inf]
   std::vector<double> w_, v_;                     // samples [V_inf]
+  std::vector<double> plane_;                     // with span_m: w[l * n_ + j] [V_inf]
+  std::size_t rows_ = 0, n_ = 0;                  // the plane's rows and row length
+  double dy_ = 0.0;                               // its row spacing [c]
 };
 
 void registerAll(gustwb::PluginRegistrar& r) {
