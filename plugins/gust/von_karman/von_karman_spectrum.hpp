@@ -9,7 +9,8 @@
 // a = 1.339 makes the integral over (0, inf) sigma^2. CS-25.341(b) takes L = 762 m (2500 ft).
 //
 // Over the horizontal plane (Omega_1 along the flight path, Omega_2 along the span), the vertical
-// component of isotropic von Karman turbulence has the two-sided spectrum (Hoblit, Eq. 2.21)
+// component of isotropic von Karman turbulence has the two-sided spectrum (Phi_33 of isotropic
+// turbulence, E(k) / (4 pi k^4) (k^2 - k_3^2), integrated over the vertical wavenumber k_3)
 //
 //   Phi_2(Omega_1, Omega_2) = sigma^2 (4 a^2 L^2 / (9 pi)) (a L Omega)^2
 //                                                 / [1 + (a L Omega)^2]^(7/3),
