@@ -118,6 +118,26 @@ TEST(PlateModes, NarrowStripApproachesEulerBernoulli) {
   EXPECT_NEAR(modes.mass, b, 1e-12);
 }
 
+// A line mass along the strip's centreline, root to tip, of the strip's own mass per length: a
+// uniform beam of twice the mass, so every frequency falls by 1 / sqrt(2): within 0.2 % (0.03 and
+// 0.06 % when written: the line's pieces are lumped at the centreline's nodes, the plate's mass at
+// every node of each row, so the two differ only in how the rows' mass sits across the chord).
+// The mass it adds is its own, to rounding.
+TEST(PlateModes, ALineMassAlongAStripIsTheBeamsMassDoubled) {
+  const double b = 0.05;
+  const PlateMesh mesh = meshPlanform(rectangle(b, 1.0), 4, 80);
+  const PlateModes bare = plateModes(mesh, thinPlate, {}, 2);
+  const std::vector<PointMass> line =
+      lineMassPoints({{0.5 * b, 0.0}, {0.5 * b, 1.0}, b * 1.0}, 4 * 84);
+  const PlateModes loaded = plateModes(mesh, thinPlate, line, 2);
+  EXPECT_NEAR(loaded.mass, 2.0 * b, 1e-12);
+  for (int m = 0; m < 2; ++m) {
+    const double ratio = loaded.omega[std::size_t(m)] / bare.omega[std::size_t(m)];
+    RecordProperty("ratio_" + std::to_string(m + 1), std::to_string(ratio * std::sqrt(2.0)));
+    EXPECT_NEAR(ratio, 1.0 / std::sqrt(2.0), 0.002 / std::sqrt(2.0)) << m;
+  }
+}
+
 // The orthotropic stiffness: with E1 = E2, G12 = E / (2 (1 + nu)) it is the isotropic one at any
 // fibre angle (to rounding); turned by 90 deg, D11 and D22 trade places; and the energy of a
 // curvature is the same computed in the fibre axes or, turned, in the body axes.
@@ -271,6 +291,11 @@ TEST(PlatePlugin, InconsistentKeysAreNamed) {
               ::testing::HasSubstr("youngs_modulus_pa: is not read with material: orthotropic"));
   EXPECT_THAT(message("law: solid\ndepth: uniform\ndepth_m: 0.01\npoint_masses: [1, 2]\n"),
               ::testing::HasSubstr("point_masses: expected triples x, y, mass; found 2 numbers"));
+  EXPECT_THAT(message("law: solid\ndepth: uniform\ndepth_m: 0.01\nline_masses: [0, 0, 1, 1]\n"),
+              ::testing::HasSubstr("line_masses: expected quintuples x1, y1, x2, y2, mass per "
+                                   "length; found 4 numbers"));
+  EXPECT_THAT(message("law: solid\ndepth: uniform\ndepth_m: 0.01\nline_masses: [1, 1, 1, 1, 3]\n"),
+              ::testing::HasSubstr("line_masses: line 1: its ends are the same point"));
   std::string wing = std::string(kSquare) + "law: solid\ndepth: uniform\ndepth_m: 0.01\n";
   wing.replace(wing.find("planform: rectangle"), 19, "planform: wing");
   std::string text;

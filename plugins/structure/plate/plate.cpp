@@ -125,6 +125,12 @@ class Plate final : public gustwb::StructuralModel {
         .unit("m, m, kg")
         .optional()
         .doc("Point masses as triples x, y, mass (each lumped at the nearest node)");
+    s.realList("line_masses")
+        .unit("m, m, m, m, kg/m")
+        .optional()
+        .doc(
+            "Masses spread evenly along straight lines, as quintuples x1, y1, x2, y2, mass per "
+            "length (a spar's, a tank's; lumped in pieces a quarter of the cells' size)");
     s.integer("modes").unit("-").required().atLeast(1).atMost(100).doc(
         "Elastic modes kept, lowest first");
     s.real("damping_ratio")
@@ -165,6 +171,25 @@ class Plate final : public gustwb::StructuralModel {
         if (!(v[k + 2] > 0.0))
           p.fail("point_masses", "mass " + std::to_string(k / 3 + 1) + " must be > 0 kg");
         masses.push_back({Eigen::Vector2d(v[k], v[k + 1]), v[k + 2]});
+      }
+    }
+    if (p.has("line_masses")) {
+      const auto& v = p.realList("line_masses");
+      if (v.size() % 5 != 0)
+        p.fail("line_masses", "expected quintuples x1, y1, x2, y2, mass per length; found " +
+                                  std::to_string(v.size()) + " numbers");
+      // 4 (chordwise + spanwise) pieces: at least four a cell along any line across the plate.
+      const int cells = int(p.integer("chordwise_elements") + p.integer("spanwise_elements"));
+      for (std::size_t k = 0; k < v.size(); k += 5) {
+        const plate::LineMass line{{v[k], v[k + 1]}, {v[k + 2], v[k + 3]}, v[k + 4]};
+        if (!(line.mass_per_length > 0.0))
+          p.fail("line_masses",
+                 "line " + std::to_string(k / 5 + 1) + ": the mass per length must be > 0 kg/m");
+        if (!((line.to - line.from).norm() > 0.0))
+          p.fail("line_masses",
+                 "line " + std::to_string(k / 5 + 1) + ": its ends are the same point");
+        for (const plate::PointMass& pm : plate::lineMassPoints(line, 4 * cells))
+          masses.push_back(pm);
       }
     }
     modes_ = plate::plateModes(mesh_, law, masses, int(p.integer("modes")));

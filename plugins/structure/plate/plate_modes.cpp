@@ -15,6 +15,14 @@
 
 namespace gustwb::plate {
 
+std::vector<PointMass> lineMassPoints(const LineMass& line, int pieces) {
+  std::vector<PointMass> out;
+  const double piece = (line.to - line.from).norm() * line.mass_per_length / pieces;  // [kg]
+  for (int k = 0; k < pieces; ++k)
+    out.push_back({line.from + (k + 0.5) / pieces * (line.to - line.from), piece});
+  return out;
+}
+
 PlateModes plateModes(const PlateMesh& mesh, const SectionLaw& section,
                       std::span<const PointMass> point_masses, int n_modes) {
   const int n_nodes = int(mesh.nodes.size());

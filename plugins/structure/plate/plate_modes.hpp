@@ -1,8 +1,9 @@
 // The natural modes of a thin plate clamped along its root row: DKT stiffness (dkt_element.hpp)
 // and a lumped mass (a third of each triangle's mass and rotary inertia at each corner, point
-// masses at the nearest node), assembled sparse, and the generalized eigenproblem
-// K phi = omega^2 M phi solved for the lowest modes by Spectra's shift-and-invert Lanczos
-// (SymGEigsShiftSolver, shift 0: the clamped plate's K is positive definite).
+// masses at the nearest node, line masses in pieces as point masses), assembled sparse, and the
+// generalized eigenproblem K phi = omega^2 M phi solved for the lowest modes by Spectra's
+// shift-and-invert Lanczos (SymGEigsShiftSolver, shift 0: the clamped plate's K is positive
+// definite).
 //
 // Units: SI. The shapes are mass-normalised, phi^T M phi = 1 kg m^2, so q is dimensionless and
 // a shape is in metres (w) and radians (slopes) per unit q.
@@ -34,6 +35,15 @@ struct PointMass {
   Eigen::Vector2d xy = Eigen::Vector2d::Zero();  // [m]
   double mass = 0.0;                             // [kg]
 };
+
+// A mass spread evenly along a straight line over the plate (a spar's or a fuel tank's share, a
+// leading-edge device): its share of each of `pieces` equal pieces at the piece's middle, which
+// plateModes lumps at the nearest node as any point mass.
+struct LineMass {
+  Eigen::Vector2d from = Eigen::Vector2d::Zero(), to = Eigen::Vector2d::Zero();  // [m]
+  double mass_per_length = 0.0;                                                  // [kg/m]
+};
+std::vector<PointMass> lineMassPoints(const LineMass& line, int pieces);
 
 struct PlateModes {
   std::vector<double> omega;  // natural circular frequencies [rad/s], ascending
