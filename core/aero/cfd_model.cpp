@@ -699,10 +699,15 @@ void CfdModel::sampleModes() {
   for (const auto& b : solver_->blocks()) base.push_back(b.grid);
   std::vector<Eigen::Vector3d> wall_centres;
   for (const auto& w : walls) wall_centres.push_back(w.centre);
-  motion_ = std::make_unique<mesh::GridMotion>(base, wall_centres, taper_inner_, taper_outer_);
+  // Only this rank's blocks move here (GridMotion::place): their taper and shapes alone.
+  std::vector<bool> owned(base.size());
+  for (std::size_t bi = 0; bi < base.size(); ++bi) owned[bi] = solver_->threads().owns(bi);
+  motion_ =
+      std::make_unique<mesh::GridMotion>(base, wall_centres, taper_inner_, taper_outer_, owned);
   for (std::size_t i : elastic_) {
     std::vector<std::vector<Eigen::Vector3d>> shape(base.size());
     for (std::size_t bi = 0; bi < base.size(); ++bi) {
+      if (!owned[bi]) continue;
       const auto& blk = solver_->blocks()[bi];
       const auto& g = base[bi];
       // A 2D block is sampled on its mid-plane, so that both planes move alike.

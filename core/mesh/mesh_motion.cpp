@@ -18,8 +18,15 @@ Eigen::Vector3d RigidMotion::apply(const Eigen::Vector3d& x) const {
 }
 
 GridMotion::GridMotion(std::vector<StructuredBlock> base, std::vector<Eigen::Vector3d> wall,
-                       double r_inner, double r_outer)
-    : base_(std::move(base)), wall_(std::move(wall)), r_inner_(r_inner), r_outer_(r_outer) {
+                       double r_inner, double r_outer, std::vector<bool> owned)
+    : base_(std::move(base)),
+      wall_(std::move(wall)),
+      r_inner_(r_inner),
+      r_outer_(r_outer),
+      owned_(std::move(owned)) {
+  if (!owned_.empty() && owned_.size() != base_.size())
+    throw Error(fmt::format("grid motion: {} blocks owned or not, for {} blocks", owned_.size(),
+                            base_.size()));
   if (!(r_inner >= 0.0 && r_outer > r_inner))
     throw Error(fmt::format(
         "grid motion: the deformation taper needs 0 <= r_inner < r_outer, not {} and {}", r_inner,
@@ -30,6 +37,7 @@ const std::vector<std::vector<double>>& GridMotion::taper() {
   if (!taper_.empty()) return taper_;
   taper_.resize(base_.size());
   for (std::size_t bi = 0; bi < base_.size(); ++bi) {
+    if (!owns(bi)) continue;
     const StructuredBlock& b = base_[bi];
     auto& f = taper_[bi];
     f.resize(b.pointCount());
@@ -50,6 +58,10 @@ void GridMotion::addMode(std::vector<std::vector<Eigen::Vector3d>> shape) {
   if (shape.size() != base_.size())
     throw Error("grid motion: a mode shape must be given on every block");
   for (std::size_t bi = 0; bi < base_.size(); ++bi) {
+    if (!owns(bi)) {
+      shape[bi].clear();  // its owner places it
+      continue;
+    }
     if (shape[bi].size() != base_[bi].pointCount())
       throw Error(fmt::format("grid motion: a mode shape on block '{}' has {} points, not {}",
                               base_[bi].name, shape[bi].size(), base_[bi].pointCount()));
@@ -65,6 +77,9 @@ void GridMotion::place(const RigidMotion& rigid, std::span<const double> q,
         fmt::format("grid motion: {} elastic coordinates for {} modes", q.size(), shapes_.size()));
   if (out.size() != base_.size()) out = base_;
   blocks.forEach(base_.size(), [&](std::size_t bi, int) {
+    if (!owns(bi))
+      throw Error(fmt::format("grid motion: block '{}' is placed here but was not owned here",
+                              base_[bi].name));
     const StructuredBlock& b = base_[bi];
     StructuredBlock& o = out[bi];
     if (o.points != b.points) o = b;

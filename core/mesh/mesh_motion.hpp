@@ -37,14 +37,18 @@ struct RigidMotion {
 
 class GridMotion {
  public:
-  // base: the undeformed grid; wall: the wall face centres [c] (for the taper's distance).
+  // base: the undeformed grid; wall: the wall face centres [c] (for the taper's distance);
+  // owned: the blocks this rank places (empty: all), the only ones whose taper and mode shapes
+  // are computed and held (under mpirun each rank's share, not the whole grid's).
   GridMotion(std::vector<StructuredBlock> base, std::vector<Eigen::Vector3d> wall, double r_inner,
-             double r_outer);
+             double r_outer, std::vector<bool> owned = {});
 
   const std::vector<StructuredBlock>& base() const { return base_; }
-  // The taper f at every point of every block (computed on first use).
+  bool owns(std::size_t block) const { return owned_.empty() || owned_[block]; }
+  // The taper f at every point of every owned block (computed on first use; empty elsewhere).
   const std::vector<std::vector<double>>& taper();
-  // An elastic mode: its shape at every point of every block [c per unit q], as base().
+  // An elastic mode: its shape at every point of every owned block [c per unit q], as base()
+  // (another block's may be empty).
   void addMode(std::vector<std::vector<Eigen::Vector3d>> shape);
   std::size_t modes() const { return shapes_.size(); }
 
@@ -58,6 +62,7 @@ class GridMotion {
   std::vector<StructuredBlock> base_;
   std::vector<Eigen::Vector3d> wall_;
   double r_inner_, r_outer_;
+  std::vector<bool> owned_;
   std::vector<std::vector<double>> taper_;
   std::vector<std::vector<std::vector<Eigen::Vector3d>>> shapes_;  // mode, block, point (tapered)
 };
