@@ -13,6 +13,7 @@
 
 #include "gustwb/error.hpp"
 #include "io/atomic_file.hpp"
+#include "parallel/ranks.hpp"
 
 namespace gustwb::render {
 
@@ -104,8 +105,10 @@ std::optional<long long> stepOfFieldFile(const std::string& file) {
   return std::stoll(m[1].str());
 }
 
-FieldSeries::FieldSeries(const std::filesystem::path& folder, std::optional<long long> resume_after)
+FieldSeries::FieldSeries(const std::filesystem::path& folder, std::optional<long long> resume_after,
+                         const parallel::Ranks& ranks)
     : folder_(folder),
+      ranks_(&ranks),
       volume_(kept(folder / "volume.pvd", resume_after)),
       wall_(kept(folder / "wall.pvd", resume_after)) {
   std::filesystem::create_directories(folder_);
@@ -114,9 +117,11 @@ FieldSeries::FieldSeries(const std::filesystem::path& folder, std::optional<long
 std::vector<std::filesystem::path> FieldSeries::write(const FieldSnapshot& snapshot) {
   const std::string tag = fmt::format("{:06d}", snapshot.info.step);
   std::vector<std::filesystem::path> written;
-  // The volume: one .vts a block, then the .vtm that names them.
+  // The volume: one .vts a block, each from the rank that holds it, then (rank 0, once every
+  // rank's are written) the .vtm that names them.
   const std::string pieces = "volume_" + tag;
   std::filesystem::create_directories(folder_ / pieces);
+  const bool root = ranks_->rank() == 0;
   std::string vtm =
       "<?xml version=\"1.0\"?>\n"
       "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
@@ -127,14 +132,17 @@ std::vector<std::filesystem::path> FieldSeries::write(const FieldSnapshot& snaps
                            : nullptr;
     const std::string block_name = name ? name : fmt::format("block{}", b + 1);
     const std::string file = pieces + "/" + safeName(block_name) + ".vts";
-    io::writeFileAtomically(folder_ / file,
-                            xmlBytes<vtkXMLStructuredGridWriter>(snapshot.volume->GetBlock(b)),
-                            "a field output");
-    written.push_back(folder_ / file);
+    if (vtkDataObject* block = snapshot.volume->GetBlock(b)) {
+      io::writeFileAtomically(folder_ / file, xmlBytes<vtkXMLStructuredGridWriter>(block),
+                              "a field output");
+      written.push_back(folder_ / file);
+    }
     vtm += fmt::format("    <DataSet index=\"{}\" name=\"{}\" file=\"{}\"/>\n", b,
                        xmlEscape(block_name), xmlEscape(file));
   }
   vtm += "  </vtkMultiBlockDataSet>\n</VTKFile>\n";
+  ranks_->barrier();
+  if (!root) return written;
   const std::string volume_file = pieces + ".vtm";
   io::writeFileAtomically(folder_ / volume_file, vtm, "a field output");
   written.push_back(folder_ / volume_file);

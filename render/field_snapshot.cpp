@@ -18,6 +18,8 @@
 
 #include "aero/cfd_model.hpp"
 #include "gustwb/error.hpp"
+#include "parallel/block_threads.hpp"
+#include "parallel/ranks.hpp"
 
 namespace gustwb::render {
 
@@ -81,60 +83,92 @@ vtkSmartPointer<vtkStructuredGrid> volumeBlock(const CfdModel& model, std::size_
   return grid;
 }
 
+// The numbers of one wall face in wallFaces: its 4 corners [c], their 4 displacements [c], Cp,
+// Mach.
+constexpr std::size_t kWallFaceValues = 4 * 3 + 4 * 3 + 2;
+
+// Block bi's wall faces, kWallFaceValues each: what wallSurface draws, from the block's owner.
+std::vector<double> wallFaces(const CfdModel& model, std::size_t bi) {
+  const flow::FlowBlock& b = model.solver().blocks()[bi];
+  const flow::Freestream& inf = model.solver().freestream();
+  const mesh::StructuredBlock& base = model.undeformedGrid(bi);
+  std::vector<double> out;
+  for (const flow::FaceBoundary& fb : model.solver().boundaries().faces()[bi])
+    for (long c = 0; c < fb.extent[1]; ++c)
+      for (long a = 0; a < fb.extent[0]; ++a) {
+        if (fb.kind[std::size_t(a + fb.extent[0] * c)] != flow::BoundaryKind::SlipWall) continue;
+        const auto f = flow::faceIndex(b, fb.face, a, c);
+        const int d = fb.face / 2;
+        const std::array<int, 2> t{(d + 1) % 3, (d + 2) % 3};
+        const int corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+        std::array<Eigen::Vector3d, 4> x, displacement;
+        for (int q = 0; q < 4; ++q) {
+          std::array<std::size_t, 3> p = f;
+          p[std::size_t(t[0])] += std::size_t(corner[q][0]);
+          p[std::size_t(t[1])] += std::size_t(corner[q][1]);
+          x[std::size_t(q)] = b.grid.point(p[0], p[1], p[2]);
+          displacement[std::size_t(q)] = x[std::size_t(q)] - base.point(p[0], p[1], p[2]);
+        }
+        for (const auto* v : {&x, &displacement})
+          for (const Eigen::Vector3d& e : *v) out.insert(out.end(), {e.x(), e.y(), e.z()});
+        const auto cell = flow::faceCell(b, fb.face, a, c, 1);
+        const long m = b.index(cell[0], cell[1], cell[2]);
+        const auto& W = b.W.v;
+        out.push_back((W[4][m] - inf.p) / 0.5);  // Cp, q_inf = 1/2 (nondimensional)
+        const double speed = std::sqrt(W[1][m] * W[1][m] + W[2][m] * W[2][m] + W[3][m] * W[3][m]);
+        out.push_back(speed / std::sqrt(inf.gamma * W[4][m] / W[0][m]));
+      }
+  return out;
+}
+
+// The wall faces as quads, block by block in block order (the same surface at any rank count):
+// under mpirun each block's faces come from its owner to rank 0, which alone gets the surface
+// (an empty one elsewhere).
 vtkSmartPointer<vtkPolyData> wallSurface(const CfdModel& model) {
   const auto& blocks = model.solver().blocks();
-  const auto& boundaries = model.solver().boundaries();
-  const flow::Freestream& inf = model.solver().freestream();
+  const parallel::BlockThreads& threads = model.solver().threads();
+  std::vector<std::vector<double>> faces(blocks.size());
+  for (std::size_t bi = 0; bi < blocks.size(); ++bi)
+    if (threads.owns(bi)) faces[bi] = wallFaces(model, bi);
+  if (threads.ranks().distributed()) {
+    // Each block's count first (rank 0 sizes the gather by it), then its faces.
+    std::vector<std::vector<double>> counts(blocks.size(), std::vector<double>(1, 0.0));
+    for (std::size_t bi = 0; bi < blocks.size(); ++bi) counts[bi][0] = double(faces[bi].size());
+    threads.ranks().gatherBlocks(threads.owner(), counts);
+    if (threads.ranks().rank() == 0)
+      for (std::size_t bi = 0; bi < blocks.size(); ++bi)
+        faces[bi].resize(std::size_t(counts[bi][0]));
+    threads.ranks().gatherBlocks(threads.owner(), faces);
+  }
+  auto wall = vtkSmartPointer<vtkPolyData>::New();
+  if (threads.ranks().rank() != 0) return wall;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> quads;
-  std::vector<double> cp, mach;
-  std::vector<Eigen::Vector3d> displacement;
-  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
-    const flow::FlowBlock& b = blocks[bi];
-    const mesh::StructuredBlock& base = model.undeformedGrid(bi);
-    for (const flow::FaceBoundary& fb : boundaries.faces()[bi])
-      for (long c = 0; c < fb.extent[1]; ++c)
-        for (long a = 0; a < fb.extent[0]; ++a) {
-          if (fb.kind[std::size_t(a + fb.extent[0] * c)] != flow::BoundaryKind::SlipWall) continue;
-          const auto f = flow::faceIndex(b, fb.face, a, c);
-          const int d = fb.face / 2;
-          const std::array<int, 2> t{(d + 1) % 3, (d + 2) % 3};
-          vtkIdType ids[4];
-          const int corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
-          for (int q = 0; q < 4; ++q) {
-            std::array<std::size_t, 3> p = f;
-            p[std::size_t(t[0])] += std::size_t(corner[q][0]);
-            p[std::size_t(t[1])] += std::size_t(corner[q][1]);
-            const Eigen::Vector3d x = b.grid.point(p[0], p[1], p[2]);
-            ids[q] = points->InsertNextPoint(x.x(), x.y(), x.z());
-            displacement.push_back(x - base.point(p[0], p[1], p[2]));
-          }
-          quads->InsertNextCell(4, ids);
-          const auto cell = flow::faceCell(b, fb.face, a, c, 1);
-          const long m = b.index(cell[0], cell[1], cell[2]);
-          const auto& W = b.W.v;
-          cp.push_back((W[4][m] - inf.p) / 0.5);
-          const double speed = std::sqrt(W[1][m] * W[1][m] + W[2][m] * W[2][m] + W[3][m] * W[3][m]);
-          mach.push_back(speed / std::sqrt(inf.gamma * W[4][m] / W[0][m]));
-        }
-  }
-  auto wall = vtkSmartPointer<vtkPolyData>::New();
+  std::size_t count = 0;
+  for (const auto& f : faces) count += f.size() / kWallFaceValues;
+  auto cp = array("Cp", 1, vtkIdType(count));
+  auto mach = array("Mach", 1, vtkIdType(count));
+  auto displacement = array("displacement", 3, vtkIdType(4 * count));
+  vtkIdType n = 0;
+  for (const auto& f : faces)
+    for (std::size_t at = 0; at < f.size(); at += kWallFaceValues, ++n) {
+      const double* v = f.data() + at;
+      vtkIdType ids[4];
+      for (int q = 0; q < 4; ++q) {
+        ids[q] = points->InsertNextPoint(v[3 * q], v[3 * q + 1], v[3 * q + 2]);
+        displacement->SetTuple3(ids[q], v[12 + 3 * q], v[13 + 3 * q], v[14 + 3 * q]);
+      }
+      quads->InsertNextCell(4, ids);
+      cp->SetValue(n, v[24]);
+      mach->SetValue(n, v[25]);
+    }
   wall->SetPoints(points);
   wall->SetPolys(quads);
-  auto cp_array = array("Cp", 1, vtkIdType(cp.size()));
-  auto mach_array = array("Mach", 1, vtkIdType(mach.size()));
-  for (std::size_t n = 0; n < cp.size(); ++n) {
-    cp_array->SetValue(vtkIdType(n), cp[n]);
-    mach_array->SetValue(vtkIdType(n), mach[n]);
-  }
-  wall->GetCellData()->AddArray(cp_array);
-  wall->GetCellData()->AddArray(mach_array);
+  wall->GetCellData()->AddArray(cp);
+  wall->GetCellData()->AddArray(mach);
   wall->GetCellData()->SetActiveScalars("Cp");
-  auto d = array("displacement", 3, vtkIdType(displacement.size()));
-  for (std::size_t n = 0; n < displacement.size(); ++n)
-    d->SetTuple3(vtkIdType(n), displacement[n].x(), displacement[n].y(), displacement[n].z());
-  wall->GetPointData()->AddArray(d);
+  wall->GetPointData()->AddArray(displacement);
   return wall;
 }
 
@@ -185,6 +219,18 @@ FrameInfo frameOf(vtkDataObject* data, const std::string& source) {
   return info;
 }
 
+vtkSmartPointer<vtkMultiBlockDataSet> readVolume(const std::filesystem::path& fields,
+                                                 long long step) {
+  const auto volume_path = fields / fmt::format("volume_{:06d}.vtm", step);
+  if (!std::filesystem::exists(volume_path)) return vtkSmartPointer<vtkMultiBlockDataSet>::New();
+  vtkNew<vtkXMLMultiBlockDataReader> volume;
+  volume->SetFileName(volume_path.c_str());
+  volume->Update();
+  vtkSmartPointer<vtkMultiBlockDataSet> out =
+      vtkMultiBlockDataSet::SafeDownCast(volume->GetOutput());
+  return out ? out : vtkSmartPointer<vtkMultiBlockDataSet>::New();
+}
+
 FieldSnapshot readSnapshot(const std::filesystem::path& fields, const std::string& wall_file) {
   FieldSnapshot snapshot;
   const auto wall_path = fields / wall_file;
@@ -197,14 +243,8 @@ FieldSnapshot readSnapshot(const std::filesystem::path& fields, const std::strin
   snapshot.wall = wall->GetOutput();
   snapshot.info = frameOf(snapshot.wall, wall_path.string());
   const auto volume_path = fields / fmt::format("volume_{:06d}.vtm", snapshot.info.step);
-  snapshot.volume = vtkSmartPointer<vtkMultiBlockDataSet>::New();
-  if (std::filesystem::exists(volume_path)) {
-    vtkNew<vtkXMLMultiBlockDataReader> volume;
-    volume->SetFileName(volume_path.c_str());
-    volume->Update();
-    snapshot.volume = vtkMultiBlockDataSet::SafeDownCast(volume->GetOutput());
-  }
-  if ((!snapshot.volume || snapshot.volume->GetNumberOfBlocks() == 0) && snapshot.info.section_2d)
+  snapshot.volume = readVolume(fields, snapshot.info.step);
+  if (snapshot.volume->GetNumberOfBlocks() == 0 && snapshot.info.section_2d)
     throw Error(fmt::format("{}: expected the volume of step {} of a section, found none",
                             volume_path.string(), snapshot.info.step));
   return snapshot;
@@ -221,7 +261,7 @@ FieldSnapshot takeSnapshot(const CfdModel& model, const FrameInfo& info) {
   const auto& blocks = model.solver().blocks();
   s.volume->SetNumberOfBlocks(unsigned(blocks.size()));
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
-    s.volume->SetBlock(unsigned(bi), volumeBlock(model, bi));
+    if (model.solver().threads().owns(bi)) s.volume->SetBlock(unsigned(bi), volumeBlock(model, bi));
     s.volume->GetMetaData(unsigned(bi))
         ->Set(vtkCompositeDataSet::NAME(),
               blocks[bi].name.empty() ? fmt::format("block{}", bi + 1) : blocks[bi].name);

@@ -41,7 +41,13 @@ struct FieldSnapshot {
   vtkSmartPointer<vtkPolyData> wall;
 };
 
+// The running solver's frame. Under mpirun (collective: every rank calls it at the same output)
+// the volume holds this rank's blocks (the others' are null) and the wall is rank 0's alone,
+// gathered from the blocks' owners (empty elsewhere).
 FieldSnapshot takeSnapshot(const CfdModel& model, const FrameInfo& info);
+// The volume_<step>.vtm of a fields/ folder (an empty multiblock when there is none).
+vtkSmartPointer<vtkMultiBlockDataSet> readVolume(const std::filesystem::path& fields,
+                                                 long long step);
 // A field output read back from a run's fields/ folder: the wall file wall_<step>.vtp there and
 // the volume_<step>.vtm of its step (none for a 3D frame without one; a section needs it).
 // Throws gustwb::Error naming the file when either is missing or empty.

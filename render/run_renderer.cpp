@@ -8,6 +8,7 @@
 
 #include "aero/cfd_model.hpp"
 #include "gustwb/error.hpp"
+#include "parallel/ranks.hpp"
 #include "render/convergence_plots.hpp"
 #include "render/field_images.hpp"
 #include "render/field_series.hpp"
@@ -96,24 +97,59 @@ void RunRenderer::imagesFailed(const std::string& why) {
   images_ = false;
 }
 
-void RunRenderer::onFields(const OutputFrame& frame) {
-  const auto* cfd = dynamic_cast<const CfdModel*>(frame.aerodynamics);
-  if (!cfd) return;  // no flow, no fields
-  const auto t0 = Clock::now();
+namespace {
+
+FrameInfo frameInfo(const OutputFrame& frame, const CfdModel& cfd, const std::string& case_name) {
   FrameInfo info;
-  info.case_name = case_name_;
+  info.case_name = case_name;
   info.step = frame.step;
   info.t = frame.t;
   info.t_s = frame.t_s;
   info.cl = frame.loads ? frame.loads->cl : 0.0;
-  info.chord_m = cfd->reference().chord;
-  info.moving = cfd->gridMoves();
-  const FieldSnapshot snapshot = takeSnapshot(*cfd, info);
-  if (!series_) series_ = std::make_unique<FieldSeries>(run_dir_ / "fields", resume_after_);
+  info.chord_m = cfd.reference().chord;
+  info.moving = cfd.gridMoves();
+  return info;
+}
+
+// Whether any block of the volume is held by another rank (null here).
+bool partial(vtkMultiBlockDataSet* volume) {
+  for (unsigned b = 0; b < volume->GetNumberOfBlocks(); ++b)
+    if (!volume->GetBlock(b)) return true;
+  return false;
+}
+
+}  // namespace
+
+void RunRenderer::onFields(const OutputFrame& frame) {
+  const auto* cfd = dynamic_cast<const CfdModel*>(frame.aerodynamics);
+  if (!cfd) return;  // no flow, no fields
+  const auto t0 = Clock::now();
+  FieldSnapshot snapshot = takeSnapshot(*cfd, frameInfo(frame, *cfd, case_name_));
+  if (!series_)
+    series_ =
+        std::make_unique<FieldSeries>(run_dir_ / "fields", resume_after_, parallel::Ranks::world());
   series_->write(snapshot);
   vtk_seconds_ += since(t0);
   ++outputs_;
+  // Under mpirun this rank holds its own blocks only: the images that draw the volume (a
+  // section's field, the 3D grid at the cruise) read it back from the files just written.
+  if (partial(snapshot.volume) && (snapshot.info.section_2d || snapshot.info.step == 0) &&
+      displayReady())
+    snapshot.volume = readVolume(run_dir_ / "fields", snapshot.info.step);
   drawImages(snapshot);
+}
+
+RankFieldPieces::RankFieldPieces(const std::filesystem::path& run_dir, std::string case_name)
+    : case_name_(std::move(case_name)),
+      series_(std::make_unique<FieldSeries>(run_dir / "fields", std::nullopt,
+                                            parallel::Ranks::world())) {}
+
+RankFieldPieces::~RankFieldPieces() = default;
+
+void RankFieldPieces::onFields(const OutputFrame& frame) {
+  const auto* cfd = dynamic_cast<const CfdModel*>(frame.aerodynamics);
+  if (!cfd) return;
+  series_->write(takeSnapshot(*cfd, frameInfo(frame, *cfd, case_name_)));
 }
 
 void RunRenderer::drawImages(const FieldSnapshot& snapshot) {

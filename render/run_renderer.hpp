@@ -76,6 +76,19 @@ class RunRenderer {
   double vtk_seconds_ = 0.0, image_seconds_ = 0.0, plot_seconds_ = 0.0;
 };
 
+// A field output's part of a rank other than 0 under mpirun: the .vts of its blocks, in the run
+// directory rank 0 chose (RunRenderer::onFields on rank 0, at the same output, writes the rest).
+class RankFieldPieces {
+ public:
+  RankFieldPieces(const std::filesystem::path& run_dir, std::string case_name);
+  ~RankFieldPieces();
+  void onFields(const OutputFrame& frame);
+
+ private:
+  std::string case_name_;
+  std::unique_ptr<FieldSeries> series_;
+};
+
 // The label of a run's main history in plots: "cfd (direct coupling)", "quasi_steady".
 std::string runLabel(const Workflow& workflow);
 

@@ -555,11 +555,6 @@ void CfdModel::writeBlocks() const {
   io::writeFileAtomically(context_.output_dir / "blocks.csv", table, "the block table");
 }
 
-void CfdModel::shareFields() const {
-  solver_->shareState(moves_);
-  if (unsteady_ && unsteady_->moving()) unsteady_->shareGrids();
-}
-
 void CfdModel::logThreads() const {
   const parallel::BlockThreads& t = solver_->threads();
   const parallel::Ranks& ranks = t.ranks();
@@ -778,7 +773,7 @@ void CfdModel::initialize() {
     steadyCruise();
   }
   holdCruiseCirculation();
-  solver_->shareState(false);  // the cruise's files read every block
+  solver_->gatherState();  // the cruise's files (rank 0's) read every block
   if (!context_.output_dir.empty())
     io::writeFlowSolution(context_.output_dir / "cruise.flow", solver_->blocks(), flowCondition());
   finishCruise();
@@ -1135,7 +1130,7 @@ std::string CfdModel::saveState() const {
   if (unsteady_) {
     unsteady_->save(out);
   } else {
-    solver_->shareState(false);
+    solver_->gatherState();  // rank 0 writes the checkpoint (coupled_run.cpp)
     out.put<std::uint64_t>(solver_->blocks().size());
     for (const auto& b : solver_->blocks())
       for (const auto& v : b.Q.v) out.putDoubles(v);

@@ -58,9 +58,6 @@ class CfdModel final : public AerodynamicModel {
   const ReferenceCondition& reference() const { return reference_; }
   // Anything moves the grid (a structural mode or a forced motion), known from bind on.
   bool gridMoves() const { return moves_; }
-  // Every block's current state (and, on a moving grid, its points) on every rank, for the field
-  // outputs: collective under mpirun, every rank calls it; nothing on one rank.
-  void shareFields() const;
   std::vector<std::string> extraLoadNames() const override;
 
  private:

@@ -237,6 +237,9 @@ int runOnThisRank(const RunOptions& options) {
       // A resume that goes on further or writes otherwise: the run directory says so.
       io::writeFileAtomically(dir / kResolvedWorkflowFile, resolved, "the resolved workflow");
     }
+    // The run directory rank 0 chose: the others write their blocks' field files there.
+    std::string run_dir = dir.string();
+    ranks.broadcast(run_dir);
     if (root) run_log.addFile(dir / kLogFile, !resume);
     const auto& log = run_log.log;
     if (resume) log->info("==================== resumed ====================");
@@ -258,16 +261,19 @@ int runOnThisRank(const RunOptions& options) {
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
     std::signal(SIGHUP, onStopSignal);
-    // The renderer is rank 0's; every rank takes part in gathering a field output's blocks.
+    // The renderer is rank 0's; every other rank writes its own blocks of a field output.
     std::optional<render::RunRenderer> renderer;
+    std::optional<render::RankFieldPieces> pieces;
     if (root)
       renderer.emplace(wf, dir, log,
                        resume ? std::optional<long long>(resume->step) : std::nullopt);
+    else
+      pieces.emplace(std::filesystem::path(run_dir), wf.case_name);
     if (!resume && models.structure && renderer) renderer->drawModes(wf, *models.structure);
     RunControl control;
-    control.on_fields = [&renderer](const OutputFrame& frame) {
-      if (const auto* cfd = dynamic_cast<const CfdModel*>(frame.aerodynamics)) cfd->shareFields();
+    control.on_fields = [&renderer, &pieces](const OutputFrame& frame) {
       if (renderer) renderer->onFields(frame);
+      if (pieces) pieces->onFields(frame);
     };
     control.resume = resume ? &*resume : nullptr;
     control.stop = &g_stop;

@@ -223,47 +223,37 @@ ResidualPeak FlowSolver::residualPeak() const {
   return peak;
 }
 
-void FlowSolver::shareState(bool grids) {
+void FlowSolver::gatherState() {
   const parallel::Ranks& ranks = threads_.ranks();
   if (!ranks.distributed()) return;
-  // Q and W of every cell, mu_t where the flow has a turbulence model, the grid's points.
+  // Q and W of every cell, mu_t where the flow has a turbulence model.
   const bool mu_t = eddy_.has_value();
+  const bool root = ranks.rank() == 0;
   std::vector<std::vector<double>> data(blocks_.size());
   for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
     const FlowBlock& b = blocks_[bi];
-    const std::size_t n = b.size(), points = b.grid.pointCount();
-    data[bi].assign(2 * kVars * n + (mu_t ? n : 0) + (grids ? 3 * points : 0), 0.0);
-    if (!threads_.owns(bi)) continue;
+    const bool mine = threads_.owns(bi);
+    if (!root && !mine) continue;
+    data[bi].assign((2 * kVars + (mu_t ? 1 : 0)) * b.size(), 0.0);
+    if (!mine) continue;
     double* out = data[bi].data();
     for (const Field* f : {&b.Q, &b.W})
       for (const auto& v : f->v) out = std::copy(v.begin(), v.end(), out);
-    if (mu_t) out = std::copy(b.mu_t.begin(), b.mu_t.end(), out);
-    if (grids)
-      for (const auto* x : {&b.grid.x, &b.grid.y, &b.grid.z})
-        out = std::copy(x->begin(), x->end(), out);
+    if (mu_t) std::copy(b.mu_t.begin(), b.mu_t.end(), out);
   }
-  ranks.shareBlocks(threads_.owner(), data);
+  ranks.gatherBlocks(threads_.owner(), data);
+  if (!root) return;
   for (std::size_t bi = 0; bi < blocks_.size(); ++bi) {
     if (threads_.owns(bi)) continue;
     FlowBlock& b = blocks_[bi];
-    const std::size_t n = b.size(), points = b.grid.pointCount();
+    const std::size_t n = b.size();
     const double* in = data[bi].data();
     for (Field* f : {&b.Q, &b.W})
       for (auto& v : f->v) {
         std::copy_n(in, n, v.begin());
         in += n;
       }
-    if (mu_t) {
-      b.mu_t.assign(in, in + n);
-      in += n;
-    }
-    if (grids) {
-      for (auto* x : {&b.grid.x, &b.grid.y, &b.grid.z}) {
-        std::copy_n(in, points, x->begin());
-        in += points;
-      }
-      b.metrics = mesh::computeMetrics(b.grid);
-    }
+    if (mu_t) b.mu_t.assign(in, in + n);
   }
 }
 

@@ -94,10 +94,10 @@ class FlowSolver {
   void setParallel(int threads, const parallel::Ranks& ranks = parallel::Ranks::single(),
                    std::vector<int> owner = {});
   void setThreads(int threads) { setParallel(threads, threads_.ranks(), threads_.owner()); }
-  // Every block's state (Q, W, mu_t; with `grids` the points and metrics too) from its owner to
-  // every rank, for what reads the whole field (outputs, checkpoints, section cuts). Collective;
-  // nothing on one rank.
-  void shareState(bool grids);
+  // Every block's state (Q, W, mu_t) from its owner to rank 0, for what rank 0 writes of the
+  // whole field (the cruise's files, a steady checkpoint); the other ranks keep their own.
+  // Collective; nothing on one rank.
+  void gatherState();
   const parallel::BlockThreads& threads() const { return threads_; }
   // The eddy viscosity of a turbulence model (after setViscous; the model outlives the solver),
   // updated at every residual evaluation.

@@ -256,25 +256,6 @@ auto levelArrays(Level& l) {
 
 }  // namespace
 
-void UnsteadyFlow::shareGrids() {
-  const parallel::BlockThreads& threads = solver_.threads();
-  if (!threads.ranks().distributed()) return;
-  std::vector<std::vector<double>> data(now_.size());
-  for (std::size_t bi = 0; bi < now_.size(); ++bi)
-    for (const auto* levels : {&now_, &before_})
-      for (const auto* x : {&(*levels)[bi].grid.x, &(*levels)[bi].grid.y, &(*levels)[bi].grid.z})
-        data[bi].insert(data[bi].end(), x->begin(), x->end());
-  threads.ranks().shareBlocks(threads.owner(), data);
-  for (std::size_t bi = 0; bi < now_.size(); ++bi) {
-    const double* in = data[bi].data();
-    for (auto* levels : {&now_, &before_})
-      for (auto* x : {&(*levels)[bi].grid.x, &(*levels)[bi].grid.y, &(*levels)[bi].grid.z}) {
-        std::copy_n(in, x->size(), x->begin());
-        in += x->size();
-      }
-  }
-}
-
 void UnsteadyFlow::save(io::ByteWriter& out) const {
   out.put<std::uint8_t>(moving_ ? 1 : 0);
   out.put<std::uint64_t>(now_.size());
@@ -285,13 +266,18 @@ void UnsteadyFlow::save(io::ByteWriter& out) const {
         for (const auto* a : levelArrays(l)) out.putDoubles(*a);
     return;
   }
-  // Each block's two levels from its owner (collective), then written as one rank would.
+  // Each block's two levels from its owner to rank 0 (collective), which writes them as one rank
+  // would (the checkpoint is rank 0's: coupled_run.cpp); the others' bytes stop here.
+  const bool root = threads.ranks().rank() == 0;
   std::vector<std::vector<double>> data(now_.size());
-  for (std::size_t bi = 0; bi < now_.size(); ++bi)
+  for (std::size_t bi = 0; bi < now_.size(); ++bi) {
+    if (!root && !threads.owns(bi)) continue;
     for (const auto* levels : {&now_, &before_})
       for (const auto* a : levelArrays((*levels)[bi]))
         data[bi].insert(data[bi].end(), a->begin(), a->end());
-  threads.ranks().shareBlocks(threads.owner(), data);
+  }
+  threads.ranks().gatherBlocks(threads.owner(), data);
+  if (!root) return;
   std::vector<const double*> at(now_.size());
   for (std::size_t bi = 0; bi < now_.size(); ++bi) at[bi] = data[bi].data();
   for (const auto* levels : {&now_, &before_})

@@ -68,9 +68,6 @@ class UnsteadyFlow {
 
   // The grid of a block at level n - 1 (after endStep: one step before the solver's) [c].
   const mesh::StructuredBlock& gridBefore(std::size_t block) const { return before_[block].grid; }
-  // The two time levels' grids of every block from its owner to every rank (the field outputs'
-  // grid velocity). Collective; nothing on one rank.
-  void shareGrids();
   double dt() const { return dt_; }
   double phi() const { return phi_; }
   bool moving() const { return moving_; }

@@ -63,6 +63,38 @@ void Ranks::shareBlocks(const std::vector<int>& owner,
   shared_seconds_ += MPI_Wtime() - t0;
 }
 
+void Ranks::gatherBlocks(const std::vector<int>& owner,
+                         std::vector<std::vector<double>>& data) const {
+  if (!distributed()) return;
+  const double t0 = MPI_Wtime();
+  std::vector<double> mine;
+  for (std::size_t b = 0; b < data.size(); ++b)
+    if (owner[b] == rank_) mine.insert(mine.end(), data[b].begin(), data[b].end());
+  std::vector<int> counts, displacements;
+  std::vector<double> all;
+  if (rank_ == 0) {
+    counts.assign(std::size_t(size_), 0);
+    displacements.assign(std::size_t(size_), 0);
+    for (std::size_t b = 0; b < data.size(); ++b)
+      counts[std::size_t(owner[b])] += int(data[b].size());
+    for (int r = 1; r < size_; ++r)
+      displacements[std::size_t(r)] =
+          displacements[std::size_t(r - 1)] + counts[std::size_t(r - 1)];
+    all.resize(std::size_t(displacements.back() + counts.back()));
+  }
+  MPI_Gatherv(mine.data(), int(mine.size()), MPI_DOUBLE, all.data(), counts.data(),
+              displacements.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  if (rank_ == 0) {
+    std::vector<std::size_t> at(displacements.begin(), displacements.end());
+    for (std::size_t b = 0; b < data.size(); ++b) {
+      std::size_t& from = at[std::size_t(owner[b])];
+      std::copy_n(all.begin() + std::ptrdiff_t(from), data[b].size(), data[b].begin());
+      from += data[b].size();
+    }
+  }
+  shared_seconds_ += MPI_Wtime() - t0;
+}
+
 std::vector<double> Ranks::gather(double value) const {
   std::vector<std::vector<double>> each(std::size_t(size_), std::vector<double>(1, 0.0));
   std::vector<int> owner(static_cast<std::size_t>(size_));
@@ -96,6 +128,13 @@ void Ranks::exchange(const std::vector<std::vector<double>>& send,
   halo_seconds_ += MPI_Wtime() - t0;
 }
 
+void Ranks::barrier() const {
+  if (!distributed()) return;
+  const double t0 = MPI_Wtime();
+  MPI_Barrier(MPI_COMM_WORLD);
+  shared_seconds_ += MPI_Wtime() - t0;
+}
+
 bool Ranks::any(bool flag) const {
   if (!distributed()) return flag;
   const double t0 = MPI_Wtime();
@@ -109,6 +148,16 @@ void Ranks::broadcast(std::vector<double>& values) const {
   if (!distributed()) return;
   const double t0 = MPI_Wtime();
   MPI_Bcast(values.data(), int(values.size()), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  shared_seconds_ += MPI_Wtime() - t0;
+}
+
+void Ranks::broadcast(std::string& text) const {
+  if (!distributed()) return;
+  const double t0 = MPI_Wtime();
+  unsigned long long length = text.size();
+  MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG_LONG, 0, MPI_COMM_WORLD);
+  text.resize(std::size_t(length));
+  MPI_Bcast(text.data(), int(length), MPI_CHAR, 0, MPI_COMM_WORLD);
   shared_seconds_ += MPI_Wtime() - t0;
 }
 

@@ -25,21 +25,29 @@ class Ranks {
   // Per-block data, each block's filled by its owner: afterwards every rank holds every block's.
   // sizes[b] (the same on every rank) is block b's count of doubles.
   void shareBlocks(const std::vector<int>& owner, std::vector<std::vector<double>>& data) const;
+  // The same to rank 0 alone (what it writes: a checkpoint, a wall surface): afterwards rank 0
+  // holds every block's, the others their own; the others' sizes of a block they do not own may
+  // be 0 (rank 0's must be the owner's).
+  void gatherBlocks(const std::vector<int>& owner, std::vector<std::vector<double>>& data) const;
   // One buffer to each peer and one from each: send[r] goes to rank r, recv[r] (sized by the
   // caller as rank r sends) comes from it; non-blocking, waited for here. Empty ones are skipped.
   void exchange(const std::vector<std::vector<double>>& send,
                 std::vector<std::vector<double>>& recv) const;
+  // Returns on every rank when all have called it (the files each rank wrote are there).
+  void barrier() const;
   // True on every rank if it is on any (a stop request, an error).
   bool any(bool flag) const;
   // Rank 0's values on every rank (each rank sizes `values` the same): a decision rank 0 took
   // from its files, which the others follow.
   void broadcast(std::vector<double>& values) const;
+  // Rank 0's text on every rank (the run directory it chose).
+  void broadcast(std::string& text) const;
   // Stops every rank of the run (MPI_Abort) with this exit status; never returns.
   [[noreturn]] void abort(int status) const;
 
   // Wall-clock seconds this rank has spent in the operations above (waiting for the others
-  // included): the halo messages (exchange) and the shared block data (shareBlocks, any,
-  // broadcast).
+  // included): the halo messages (exchange) and the shared block data (shareBlocks,
+  // gatherBlocks, barrier, any, broadcast).
   double haloSeconds() const { return halo_seconds_; }
   double sharedSeconds() const { return shared_seconds_; }
   // One value of each rank, in rank order, on every rank.

@@ -35,6 +35,38 @@ TEST(MpiRanks, BroadcastGivesRankZerosValuesAndGatherEachRanksInOrder) {
   for (int r = 0; r < ranks.size(); ++r) EXPECT_EQ(each[std::size_t(r)], 1.5 * r);
 }
 
+// What rank 0 writes (checkpoints, the wall of a field output): every block's data from its
+// owner to rank 0, in block order whatever the owners; the others keep their own and receive
+// nothing. Blocks of different sizes, owned out of order (block 0 by the last rank).
+TEST(MpiRanks, GatherBlocksBringsEachBlockFromItsOwnerToRankZeroAlone) {
+  const Ranks& ranks = Ranks::world();
+  const std::size_t blocks = 7;
+  std::vector<int> owner(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) owner[b] = int(blocks - 1 - b) % ranks.size();
+  auto value = [](std::size_t b, std::size_t n) { return 100.0 * double(b) + double(n) + 0.25; };
+  std::vector<std::vector<double>> data(blocks);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    const bool mine = owner[b] == ranks.rank();
+    if (!mine && ranks.rank() != 0) continue;  // a block not here is not sized here
+    data[b].assign(b + 1, -1.0);
+    if (mine)
+      for (std::size_t n = 0; n <= b; ++n) data[b][n] = value(b, n);
+  }
+  ranks.gatherBlocks(owner, data);
+  for (std::size_t b = 0; b < blocks; ++b) {
+    if (ranks.rank() != 0 && owner[b] != ranks.rank()) {
+      EXPECT_TRUE(data[b].empty()) << "block " << b << " on rank " << ranks.rank();
+      continue;
+    }
+    ASSERT_EQ(data[b].size(), b + 1);
+    for (std::size_t n = 0; n <= b; ++n)
+      EXPECT_EQ(data[b][n], value(b, n)) << "block " << b << " on rank " << ranks.rank();
+  }
+  std::string text = ranks.rank() == 0 ? std::string("/runs/case a") : std::string(3, 'x');
+  ranks.broadcast(text);
+  EXPECT_EQ(text, "/runs/case a") << "rank " << ranks.rank();
+}
+
 TEST(MpiFlow, SteadyMultigridCyclesGiveTheSerialBitsOnEveryRank) {
   for (bool viscous : {false, true}) {
     SCOPED_TRACE(viscous ? "Baldwin-Lomax, implicit lines" : "Euler");
