@@ -138,6 +138,90 @@ TEST(PlateModes, ALineMassAlongAStripIsTheBeamsMassDoubled) {
   }
 }
 
+// The completely free square plate, nu = 0.3: lambda = omega a^2 sqrt(rho h / D) = 13.49, 19.79,
+// 24.43, 35.02, 35.02 after its three rigid motions (Leissa, Vibration of Plates, NASA SP-160,
+// 1969, the Ritz solution: upper bounds; as code_aster's benchmark SDLS01 quotes them,
+// V2.03.001). Of the three meshes the test asks what it asks of the cantilever: monotone
+// convergence from below of second order, the 32 x 32 mesh and the Richardson extrapolation
+// of the two finest below the upper bounds and within 1.5 % of them (when written: -0.30 to
+// -1.32 % and -0.16 to -0.99 %, the extrapolation 13.468, 19.595, 24.270, 34.800).
+TEST(PlateModes, FreeSquarePlateMatchesLeissa) {
+  const double leissa[5] = {13.49, 19.79, 24.43, 35.02, 35.02};
+  std::vector<std::vector<double>> lambda;
+  for (const int n : {8, 16, 32}) {
+    const PlateMesh mesh = meshPlanform(rectangle(1.0, 1.0), n, n);
+    lambda.push_back(plateModes(mesh, thinPlate, {}, 5, RootEdge::Free).omega);
+  }
+  for (int m = 0; m < 5; ++m) {
+    const double l8 = lambda[0][m], l16 = lambda[1][m], l32 = lambda[2][m];
+    const double order = std::log2((l16 - l8) / (l32 - l16));
+    const double richardson = l32 + (l32 - l16) / 3.0;
+    std::printf(
+        "free mode %d: %.4f %.4f %.4f  Leissa %.2f  error %.2f %%  order %.2f  "
+        "extrapolated %.4f\n",
+        m + 1, l8, l16, l32, leissa[m], 100 * (l32 / leissa[m] - 1), order, richardson);
+    EXPECT_LT(l8, l16) << "mode " << m + 1;
+    EXPECT_LT(l16, l32) << "mode " << m + 1;
+    EXPECT_LT(l32, leissa[m]) << "mode " << m + 1;
+    EXPECT_GT(l32 / leissa[m], 0.985) << "mode " << m + 1;
+    EXPECT_LT(richardson, leissa[m]) << "mode " << m + 1;
+    EXPECT_GT(richardson / leissa[m], 0.985) << "mode " << m + 1;
+    EXPECT_GT(order, 1.6) << "mode " << m + 1;
+    EXPECT_LT(order, 2.6) << "mode " << m + 1;
+  }
+}
+
+// The lumped mass of each node of a plate of m = 1 kg/m^2 (a third of each triangle's).
+std::vector<double> nodeMasses(const PlateMesh& mesh) {
+  std::vector<double> mass(mesh.nodes.size(), 0.0);
+  for (std::size_t e = 0; e < mesh.triangles.size(); ++e)
+    for (const int a : mesh.triangles[e]) mass[std::size_t(a)] += area(mesh.triangle(e)) / 3.0;
+  return mass;
+}
+
+// Half the free square plate, its root on the plane of symmetry (the mesh is the full one's
+// half: the chessboard of diagonals is mirror-symmetric): the full plate's modes symmetric about
+// that line, its 2nd, 3rd and one of its 4th and 5th (the 1st twists: odd about both centre
+// lines), to the eigensolver's tolerance; after the rigid plunge and pitch, which its modes are
+// M-orthogonal to (sum m w and sum m w x against sum m |w| and sum m |w x|: to 1e-6, the rotary
+// inertia's share of the products, 1e-7 of the plate's, and rounding).
+TEST(PlateModes, HalfAFreePlateOnItsPlaneOfSymmetryHasTheSymmetricModes) {
+  const PlateModes full =
+      plateModes(meshPlanform(rectangle(1.0, 1.0), 32, 32), thinPlate, {}, 5, RootEdge::Free);
+  const PlateMesh mesh = meshPlanform(rectangle(1.0, 0.5), 32, 16);
+  const PlateModes half = plateModes(mesh, thinPlate, {}, 3, RootEdge::Symmetry);
+  ASSERT_EQ(half.omega.size(), 3u);
+  for (int m = 0; m < 3; ++m)
+    EXPECT_NEAR(half.omega[std::size_t(m)] / full.omega[std::size_t(m + 1)], 1.0, 1e-8)
+        << "mode " << m + 1;
+  const std::vector<double> mass = nodeMasses(mesh);
+  for (int m = 0; m < 3; ++m) {
+    double plunge = 0.0, pitch = 0.0, plunge_scale = 0.0, pitch_scale = 0.0;
+    for (std::size_t a = 0; a < mesh.nodes.size(); ++a) {
+      const double w = half.shapes(Eigen::Index(3 * a), m), x = mesh.nodes[a].x() - 0.5;
+      plunge += mass[a] * w;
+      pitch += mass[a] * w * x;
+      plunge_scale += mass[a] * std::abs(w);
+      pitch_scale += mass[a] * std::abs(w * x);
+    }
+    EXPECT_LT(std::abs(plunge), 1e-6 * plunge_scale) << "mode " << m + 1;
+    EXPECT_LT(std::abs(pitch), 1e-6 * pitch_scale) << "mode " << m + 1;
+    // The plane of symmetry holds dw/dy = 0, nothing else: the root moves.
+    double root_w = 0.0, root_slope = 0.0;
+    for (int i = 0; i <= mesh.chordwise; ++i) {
+      root_w = std::max(root_w, std::abs(half.shapes(Eigen::Index(3 * mesh.node(i, 0)), m)));
+      root_slope =
+          std::max(root_slope, std::abs(half.shapes(Eigen::Index(3 * mesh.node(i, 0) + 2), m)));
+    }
+    EXPECT_GT(root_w, 0.1 * half.shapes.col(m)
+                                .segment(0, 3 * Eigen::Index(mesh.nodes.size()))
+                                .cwiseAbs()
+                                .maxCoeff())
+        << "mode " << m + 1;
+    EXPECT_EQ(root_slope, 0.0) << "mode " << m + 1;
+  }
+}
+
 // The orthotropic stiffness: with E1 = E2, G12 = E / (2 (1 + nu)) it is the isotropic one at any
 // fibre angle (to rounding); turned by 90 deg, D11 and D22 trade places; and the energy of a
 // curvature is the same computed in the fibre axes or, turned, in the body axes.
@@ -296,6 +380,9 @@ TEST(PlatePlugin, InconsistentKeysAreNamed) {
                                    "length; found 4 numbers"));
   EXPECT_THAT(message("law: solid\ndepth: uniform\ndepth_m: 0.01\nline_masses: [1, 1, 1, 1, 3]\n"),
               ::testing::HasSubstr("line_masses: line 1: its ends are the same point"));
+  EXPECT_THAT(message("law: solid\ndepth: uniform\ndepth_m: 0.01\nroot: symmetry\n"),
+              ::testing::HasSubstr("root: symmetry needs the plate's root on the plane of "
+                                   "symmetry y = 0; found it at y = 0.5"));
   std::string wing = std::string(kSquare) + "law: solid\ndepth: uniform\ndepth_m: 0.01\n";
   wing.replace(wing.find("planform: rectangle"), 19, "planform: wing");
   std::string text;

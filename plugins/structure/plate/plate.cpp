@@ -1,5 +1,6 @@
 // The plate structural model: the wing as an elastic plate over its planform (the paper's
-// assumption 4 and Fig. 2), clamped along its root (the body carries the rigid modes), its
+// assumption 4 and Fig. 2), clamped along its root (the body carries the rigid modes) or free
+// (on the plane of symmetry, or all round: its own rigid motions left out), its
 // natural modes by DKT finite elements (plate_modes.hpp), behind the rigid plunge and pitch of
 // the aircraft. The plate lies in the body frame's x-y plane (metres); a shape is w [m per unit
 // q] with the rotations (dw/dy, -dw/dx, 0) [rad per unit q]; q is dimensionless and the shapes
@@ -131,6 +132,13 @@ class Plate final : public gustwb::StructuralModel {
         .doc(
             "Masses spread evenly along straight lines, as quintuples x1, y1, x2, y2, mass per "
             "length (a spar's, a tank's; lumped in pieces a quarter of the cells' size)");
+    s.choice("root")
+        .oneOf({"clamped", "symmetry", "free"})
+        .byDefault("clamped")
+        .doc(
+            "The root's support: clamped (the body carries the rigid modes), symmetry (a root on "
+            "y = 0 moving symmetrically: free but for dw/dy = 0 there) or free (free all round); "
+            "a free plate's rigid motions are left out of its modes");
     s.integer("modes").unit("-").required().atLeast(1).atMost(100).doc(
         "Elastic modes kept, lowest first");
     s.real("damping_ratio")
@@ -192,7 +200,15 @@ class Plate final : public gustwb::StructuralModel {
           masses.push_back(pm);
       }
     }
-    modes_ = plate::plateModes(mesh_, law, masses, int(p.integer("modes")));
+    const std::string& root = p.string("root");
+    const plate::RootEdge edge = root == "clamped"    ? plate::RootEdge::Clamped
+                                 : root == "symmetry" ? plate::RootEdge::Symmetry
+                                                      : plate::RootEdge::Free;
+    if (edge == plate::RootEdge::Symmetry && planform_.rootY() != 0.0)
+      p.fail("root",
+             "symmetry needs the plate's root on the plane of symmetry y = 0; found it at y = " +
+                 std::to_string(planform_.rootY()) + " m");
+    modes_ = plate::plateModes(mesh_, law, masses, int(p.integer("modes")), edge);
     fitSpline();
     std::ostringstream hz;
     for (const double omega : modes_.omega) hz << ' ' << omega / (2.0 * std::numbers::pi);
@@ -358,8 +374,9 @@ class Plate final : public gustwb::StructuralModel {
 };
 
 void registerAll(gustwb::PluginRegistrar& r) {
-  r.add<Plate>("plate",
-               "Rigid modes plus the natural modes of the wing as a clamped elastic plate");
+  r.add<Plate>(
+      "plate",
+      "Rigid modes plus the natural modes of the wing as an elastic plate, clamped or free");
 }
 
 }  // namespace

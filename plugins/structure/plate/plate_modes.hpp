@@ -1,9 +1,10 @@
-// The natural modes of a thin plate clamped along its root row: DKT stiffness (dkt_element.hpp)
+// The natural modes of a thin plate clamped along its root row, or free (RootEdge): DKT
+// stiffness (dkt_element.hpp)
 // and a lumped mass (a third of each triangle's mass and rotary inertia at each corner, point
 // masses at the nearest node, line masses in pieces as point masses), assembled sparse, and the
 // generalized eigenproblem K phi = omega^2 M phi solved for the lowest modes by Spectra's
-// shift-and-invert Lanczos (SymGEigsShiftSolver, shift 0: the clamped plate's K is positive
-// definite).
+// shift-and-invert Lanczos (SymGEigsShiftSolver; shift 0 where the clamped plate's K is positive
+// definite, below 0 where a free plate's rigid motions make it singular).
 //
 // Units: SI. The shapes are mass-normalised, phi^T M phi = 1 kg m^2, so q is dimensionless and
 // a shape is in metres (w) and radians (slopes) per unit q.
@@ -45,16 +46,27 @@ struct LineMass {
 };
 std::vector<PointMass> lineMassPoints(const LineMass& line, int pieces);
 
+// The root row's support:
+//   Clamped   w, w_x and w_y held (the body carries the rigid modes)
+//   Symmetry  w_y held: the root lies on the plane of symmetry y = 0 and the plate moves
+//             symmetrically (the paper's motion), otherwise free: its rigid plunge w = 1 and
+//             pitch w = x are not elastic modes and are left out
+//   Free      nothing held (a plate free all round): its rigid w = 1, x, y are left out
+// The elastic modes of a free plate are M-orthogonal to its rigid motions: the aircraft's
+// rigid plunge and pitch (the structural model's rigid freedoms) stand beside them.
+enum class RootEdge { Clamped, Symmetry, Free };
+
 struct PlateModes {
   std::vector<double> omega;  // natural circular frequencies [rad/s], ascending
-  // Column i: mode i's (w, w_x, w_y) at every node (3 n_nodes rows), zero on the clamped row.
+  // Column i: mode i's (w, w_x, w_y) at every node (3 n_nodes rows), zero where held.
   Eigen::MatrixXd shapes;
   double mass = 0.0;  // the plate's mass with its point masses [kg]
 };
 
-// Throws gustwb::Error when the plate has fewer freedoms than the modes asked for or the
-// eigensolver does not converge.
+// Throws gustwb::Error when the plate has fewer freedoms than the modes asked for, the
+// eigensolver does not converge, or a free plate's lowest modes are not its rigid motions.
 PlateModes plateModes(const PlateMesh& mesh, const SectionLaw& section,
-                      std::span<const PointMass> point_masses, int n_modes);
+                      std::span<const PointMass> point_masses, int n_modes,
+                      RootEdge root = RootEdge::Clamped);
 
 }  // namespace gustwb::plate
