@@ -124,7 +124,7 @@ target_link_libraries(gustwb_core_internal INTERFACE gustwb_core yaml-cpp ${CGNS
 target_include_directories(gustwb_core_internal SYSTEM INTERFACE ${CGNS_INCLUDE_DIR})
 
 add_executable(gustwb app/main.cpp app/commands.cpp app/damping_command.cpp
-                      app/sweep_command.cpp)
+                      app/sweep_command.cpp app/peak_memory.cpp)
 # The renderer (render/) is linked by name: that folder is configured after this one.
 target_link_libraries(gustwb PRIVATE gustwb::core_internal gustwb_render CLI11::CLI11)
 set_target_properties(gustwb PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")

@@ -1,4 +1,5 @@
 #include "app/commands.hpp"
+#include "app/peak_memory.hpp"
 #include "app/run_log.hpp"
 
 #include <fcntl.h>
@@ -325,11 +326,15 @@ int runOnThisRank(const RunOptions& options) {
       if (ranks.distributed() && suffix.empty()) {
         // Per rank: the seconds in halo messages and in shared block data (loads, norms, outputs),
         // waiting for the slowest included, since the run began.
+        // And the most memory each has held (its share of the grid's storage) [MiB].
         const auto halo = ranks.gather(ranks.haloSeconds() - halo_before);
         const auto shared = ranks.gather(ranks.sharedSeconds() - shared_before);
+        const auto memory = ranks.gather(double(peakResidentBytes()) / (1024.0 * 1024.0));
         for (int r = 0; r < ranks.size(); ++r)
-          log->info("rank {}: {:.3f} s in halo messages, {:.3f} s in shared block data", r,
-                    halo[std::size_t(r)], shared[std::size_t(r)]);
+          log->info(
+              "rank {}: {:.3f} s in halo messages, {:.3f} s in shared block data, peak memory "
+              "{:.0f} MiB",
+              r, halo[std::size_t(r)], shared[std::size_t(r)], memory[std::size_t(r)]);
       }
       ladder.emplace_back(suffix.empty() ? wf.aerodynamics.entry->name : suffix, summary);
       log->info("wrote {}", history.string());
