@@ -1135,7 +1135,7 @@ std::string CfdModel::saveState() const {
     for (const auto& b : solver_->blocks())
       for (const auto& v : b.Q.v) out.putDoubles(v);
   }
-  return out.bytes();
+  return out.release();
 }
 
 void CfdModel::holdCruiseCirculation() {

@@ -260,6 +260,14 @@ void UnsteadyFlow::save(io::ByteWriter& out) const {
   out.put<std::uint8_t>(moving_ ? 1 : 0);
   out.put<std::uint64_t>(now_.size());
   const parallel::BlockThreads& threads = solver_.threads();
+  // The size of what follows, so that the writer takes it in one allocation (the levels are the
+  // flow's size twice over: growing by doubling would hold up to twice that).
+  std::size_t size = out.bytes().size();
+  for (const auto* levels : {&now_, &before_})
+    for (const Level& l : *levels)
+      for (const auto* a : levelArrays(l))
+        size += sizeof(std::uint64_t) + a->size() * sizeof(double);
+  if (!threads.ranks().distributed() || threads.ranks().rank() == 0) out.reserve(size);
   if (!threads.ranks().distributed()) {
     for (const auto* levels : {&now_, &before_})
       for (const Level& l : *levels)

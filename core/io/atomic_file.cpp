@@ -26,6 +26,11 @@ void fsyncPath(const std::filesystem::path& p, bool directory) {
 
 void writeFileAtomically(const std::filesystem::path& file, std::string_view bytes,
                          std::string_view what) {
+  writeFileAtomically(file, std::span<const std::string_view>(&bytes, 1), what);
+}
+
+void writeFileAtomically(const std::filesystem::path& file,
+                         std::span<const std::string_view> pieces, std::string_view what) {
   const std::filesystem::path dir = file.has_parent_path() ? file.parent_path() : ".";
   std::string name = file.filename().string();
   name.insert(0, 1, '.');
@@ -34,7 +39,8 @@ void writeFileAtomically(const std::filesystem::path& file, std::string_view byt
   std::error_code ec;
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), std::streamsize(bytes.size()));
+    for (const std::string_view bytes : pieces)
+      out.write(bytes.data(), std::streamsize(bytes.size()));
     out.flush();
     if (!out) {
       std::filesystem::remove(temporary, ec);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <span>
 #include <string_view>
 
 namespace gustwb::io {
@@ -12,5 +13,9 @@ namespace gustwb::io {
 // the reason, when the write or the rename fails; the temporary is removed then.
 void writeFileAtomically(const std::filesystem::path& file, std::string_view bytes,
                          std::string_view what);
+// The same for a file of several pieces, written one after the other (no copy of them joined:
+// a checkpoint's sections are the size of the flow).
+void writeFileAtomically(const std::filesystem::path& file,
+                         std::span<const std::string_view> pieces, std::string_view what);
 
 }  // namespace gustwb::io

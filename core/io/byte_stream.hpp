@@ -10,6 +10,7 @@
 #include <string>
 #include <string_view>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "gustwb/error.hpp"
@@ -34,6 +35,10 @@ class ByteWriter {
     out_.append(s.data(), s.size());
   }
   const std::string& bytes() const { return out_; }
+  // The bytes, moved out (the writer is empty after).
+  std::string release() { return std::move(out_); }
+  // Room for this many bytes in all (a writer that knows its size copies nothing as it grows).
+  void reserve(std::size_t n) { out_.reserve(n); }
 
  private:
   std::string out_;
@@ -81,9 +86,10 @@ class ByteReader {
   std::string what_;
 };
 
-// FNV-1a, 64 bits: the checksum of checkpoints and solution files.
-inline std::uint64_t fnv1a(std::string_view bytes) {
-  std::uint64_t h = 1469598103934665603ull;
+// FNV-1a, 64 bits: the checksum of checkpoints and solution files; `h` the hash of the bytes
+// before these (the offset basis to begin with), so that a file's pieces hash as one.
+inline constexpr std::uint64_t kFnv1aBasis = 1469598103934665603ull;
+inline std::uint64_t fnv1a(std::string_view bytes, std::uint64_t h = kFnv1aBasis) {
   for (unsigned char c : bytes) {
     h ^= c;
     h *= 1099511628211ull;

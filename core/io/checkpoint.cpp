@@ -37,20 +37,28 @@ std::vector<std::filesystem::path> checkpointFiles(const std::filesystem::path& 
 
 std::filesystem::path writeCheckpoint(const std::filesystem::path& run_dir, const Checkpoint& c,
                                       int keep) {
-  ByteWriter w;
-  std::string bytes(kMagic);
-  w.put<std::int64_t>(c.step);
-  w.put<double>(c.time);
-  w.put<std::uint64_t>(c.workflow_hash);
-  w.put<std::uint64_t>(c.sections.size());
+  // The file's pieces in order: the header, then each section's name and length and its bytes
+  // (in place: a section is the size of the flow, and is not copied), then the checksum of all.
+  std::vector<ByteWriter> heads(c.sections.size());  // sized once: the views below stay valid
+  ByteWriter header;
+  header.put<std::int64_t>(c.step);
+  header.put<double>(c.time);
+  header.put<std::uint64_t>(c.workflow_hash);
+  header.put<std::uint64_t>(c.sections.size());
+  std::vector<std::string_view> pieces{kMagic, header.bytes()};
+  std::size_t k = 0;
   for (const auto& [name, section] : c.sections) {
-    w.putString(name);
-    w.putString(section);
+    heads[k].putString(name);
+    heads[k].put<std::uint64_t>(section.size());
+    pieces.push_back(heads[k].bytes());
+    pieces.push_back(section);
+    ++k;
   }
-  bytes += w.bytes();
+  std::uint64_t hash = kFnv1aBasis;
+  for (const std::string_view piece : pieces) hash = fnv1a(piece, hash);
   ByteWriter tail;
-  tail.put<std::uint64_t>(fnv1a(bytes));
-  bytes += tail.bytes();
+  tail.put<std::uint64_t>(hash);
+  pieces.push_back(tail.bytes());
 
   const auto dir = run_dir / kCheckpointFolder;
   std::error_code ec;
@@ -60,7 +68,7 @@ std::filesystem::path writeCheckpoint(const std::filesystem::path& run_dir, cons
         fmt::format("{}: cannot make the checkpoint folder: {}", dir.string(), ec.message()));
   const auto file = dir / fmt::format("step_{:010d}.ckpt", c.step);
   try {
-    writeFileAtomically(file, bytes, "the checkpoint");
+    writeFileAtomically(file, pieces, "the checkpoint");
   } catch (const WriteError& e) {
     throw WriteError(std::string(e.what()) + "; the previous checkpoints are kept");
   }
