@@ -14,8 +14,15 @@ UnsteadyFlow::UnsteadyFlow(FlowSolver& solver, int multigrid_levels, double damp
     : solver_(solver) {
   if (multigrid_levels > 1)
     multigrid_ = std::make_unique<Multigrid>(solver_, multigrid_levels, damping, cycle_index);
-  for (const FlowBlock& b : solver_.blocks()) {
+  // The time levels of this rank's blocks only (under mpirun the others' are their owners'; a
+  // checkpoint gathers them there: save).
+  for (std::size_t bi = 0; bi < solver_.blocks().size(); ++bi) {
+    const FlowBlock& b = solver_.blocks()[bi];
     Level level;
+    if (!solver_.threads().owns(bi)) {
+      now_.push_back(level);
+      continue;
+    }
     level.Q = b.Q;
     level.V = b.metrics.volume;
     level.grid = b.grid;
@@ -260,39 +267,63 @@ void UnsteadyFlow::save(io::ByteWriter& out) const {
   out.put<std::uint8_t>(moving_ ? 1 : 0);
   out.put<std::uint64_t>(now_.size());
   const parallel::BlockThreads& threads = solver_.threads();
-  // The size of what follows, so that the writer takes it in one allocation (the levels are the
-  // flow's size twice over: growing by doubling would hold up to twice that).
-  std::size_t size = out.bytes().size();
-  for (const auto* levels : {&now_, &before_})
-    for (const Level& l : *levels)
-      for (const auto* a : levelArrays(l))
-        size += sizeof(std::uint64_t) + a->size() * sizeof(double);
-  if (!threads.ranks().distributed() || threads.ranks().rank() == 0) out.reserve(size);
   if (!threads.ranks().distributed()) {
+    // The size of what follows, so that the writer takes it in one allocation (the levels are
+    // the flow's size twice over: growing by doubling would hold up to twice that).
+    std::size_t size = out.bytes().size();
+    for (const auto* levels : {&now_, &before_})
+      for (const Level& l : *levels)
+        for (const auto* a : levelArrays(l))
+          size += sizeof(std::uint64_t) + a->size() * sizeof(double);
+    out.reserve(size);
     for (const auto* levels : {&now_, &before_})
       for (const Level& l : *levels)
         for (const auto* a : levelArrays(l)) out.putDoubles(*a);
     return;
   }
   // Each block's two levels from its owner to rank 0 (collective), which writes them as one rank
-  // would (the checkpoint is rank 0's: coupled_run.cpp); the others' bytes stop here.
+  // would (the checkpoint is rank 0's: coupled_run.cpp); the others' bytes stop here. Rank 0
+  // holds no levels of the others' blocks: their owners send the arrays' sizes first.
   const bool root = threads.ranks().rank() == 0;
+  constexpr std::size_t kArrays = 2 * 12;  // levelArrays of n and n - 1
+  std::vector<std::vector<double>> sizes(now_.size());
+  for (std::size_t bi = 0; bi < now_.size(); ++bi) {
+    if (!root && !threads.owns(bi)) continue;
+    sizes[bi].assign(kArrays, 0.0);
+    if (!threads.owns(bi)) continue;
+    std::size_t k = 0;
+    for (const auto* levels : {&now_, &before_})
+      for (const auto* a : levelArrays((*levels)[bi])) sizes[bi][k++] = double(a->size());
+  }
+  threads.ranks().gatherBlocks(threads.owner(), sizes);
   std::vector<std::vector<double>> data(now_.size());
   for (std::size_t bi = 0; bi < now_.size(); ++bi) {
     if (!root && !threads.owns(bi)) continue;
+    if (!threads.owns(bi)) {
+      std::size_t n = 0;
+      for (const double count : sizes[bi]) n += std::size_t(count);
+      data[bi].resize(n);
+      continue;
+    }
     for (const auto* levels : {&now_, &before_})
       for (const auto* a : levelArrays((*levels)[bi]))
         data[bi].insert(data[bi].end(), a->begin(), a->end());
   }
   threads.ranks().gatherBlocks(threads.owner(), data);
   if (!root) return;
+  std::size_t size = out.bytes().size();
+  for (const auto& s : sizes)
+    for (const double count : s)
+      size += sizeof(std::uint64_t) + std::size_t(count) * sizeof(double);
+  out.reserve(size);
   std::vector<const double*> at(now_.size());
   for (std::size_t bi = 0; bi < now_.size(); ++bi) at[bi] = data[bi].data();
-  for (const auto* levels : {&now_, &before_})
+  for (std::size_t level = 0; level < 2; ++level)
     for (std::size_t bi = 0; bi < now_.size(); ++bi)
-      for (const auto* a : levelArrays((*levels)[bi])) {
-        out.putDoubles(std::span<const double>(at[bi], a->size()));
-        at[bi] += a->size();
+      for (std::size_t a = 0; a < kArrays / 2; ++a) {
+        const auto n = std::size_t(sizes[bi][level * kArrays / 2 + a]);
+        out.putDoubles(std::span<const double>(at[bi], n));
+        at[bi] += n;
       }
 }
 
@@ -300,10 +331,15 @@ void UnsteadyFlow::restore(io::ByteReader& in) {
   coarse_stale_ = true;
   moving_ = in.get<std::uint8_t>() != 0;
   if (in.get<std::uint64_t>() != now_.size()) in.fail("the flow has another number of blocks");
+  const parallel::BlockThreads& threads = solver_.threads();
   for (auto* levels : {&now_, &before_})
-    for (Level& l : *levels) {
+    for (std::size_t bi = 0; bi < levels->size(); ++bi) {
+      Level& l = (*levels)[bi];
+      // Another rank's block: read past it (its owner keeps it).
+      const bool mine = threads.owns(bi);
       auto read = [&](std::vector<double>& v) {
         std::vector<double> x = in.getDoubles();
+        if (!mine) return;
         if (x.size() != v.size()) in.fail("a flow array of another size (another grid)");
         v = std::move(x);
       };
@@ -316,6 +352,7 @@ void UnsteadyFlow::restore(io::ByteReader& in) {
     }
   auto& blocks = solver_.blocks();
   for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+    if (!threads.owns(bi)) continue;
     FlowBlock& b = blocks[bi];
     b.Q = now_[bi].Q;
     if (moving_) {

@@ -67,9 +67,18 @@ void Ranks::gatherBlocks(const std::vector<int>& owner,
                          std::vector<std::vector<double>>& data) const {
   if (!distributed()) return;
   const double t0 = MPI_Wtime();
-  std::vector<double> mine;
+  // This rank's blocks in one buffer; on the others each block's own freed as it is packed (what
+  // they gather is the size of their share of the flow: it is held once, not twice).
+  std::size_t n_mine = 0;
   for (std::size_t b = 0; b < data.size(); ++b)
-    if (owner[b] == rank_) mine.insert(mine.end(), data[b].begin(), data[b].end());
+    if (owner[b] == rank_) n_mine += data[b].size();
+  std::vector<double> mine;
+  mine.reserve(n_mine);
+  for (std::size_t b = 0; b < data.size(); ++b) {
+    if (owner[b] != rank_) continue;
+    mine.insert(mine.end(), data[b].begin(), data[b].end());
+    if (rank_ != 0) std::vector<double>().swap(data[b]);
+  }
   std::vector<int> counts, displacements;
   std::vector<double> all;
   if (rank_ == 0) {

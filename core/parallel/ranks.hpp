@@ -26,8 +26,8 @@ class Ranks {
   // sizes[b] (the same on every rank) is block b's count of doubles.
   void shareBlocks(const std::vector<int>& owner, std::vector<std::vector<double>>& data) const;
   // The same to rank 0 alone (what it writes: a checkpoint, a wall surface): afterwards rank 0
-  // holds every block's, the others their own; the others' sizes of a block they do not own may
-  // be 0 (rank 0's must be the owner's).
+  // holds every block's and the others none (their own are freed as they are sent); the others'
+  // sizes of a block they do not own may be 0 (rank 0's must be the owner's).
   void gatherBlocks(const std::vector<int>& owner, std::vector<std::vector<double>>& data) const;
   // One buffer to each peer and one from each: send[r] goes to rank r, recv[r] (sized by the
   // caller as rank r sends) comes from it; non-blocking, waited for here. Empty ones are skipped.

@@ -36,8 +36,9 @@ TEST(MpiRanks, BroadcastGivesRankZerosValuesAndGatherEachRanksInOrder) {
 }
 
 // What rank 0 writes (checkpoints, the wall of a field output): every block's data from its
-// owner to rank 0, in block order whatever the owners; the others keep their own and receive
-// nothing. Blocks of different sizes, owned out of order (block 0 by the last rank).
+// owner to rank 0, in block order whatever the owners; the others receive nothing (and free
+// their own as they send it). Blocks of different sizes, owned out of order (block 0 by the last
+// rank).
 TEST(MpiRanks, GatherBlocksBringsEachBlockFromItsOwnerToRankZeroAlone) {
   const Ranks& ranks = Ranks::world();
   const std::size_t blocks = 7;
@@ -54,7 +55,7 @@ TEST(MpiRanks, GatherBlocksBringsEachBlockFromItsOwnerToRankZeroAlone) {
   }
   ranks.gatherBlocks(owner, data);
   for (std::size_t b = 0; b < blocks; ++b) {
-    if (ranks.rank() != 0 && owner[b] != ranks.rank()) {
+    if (ranks.rank() != 0) {
       EXPECT_TRUE(data[b].empty()) << "block " << b << " on rank " << ranks.rank();
       continue;
     }
