@@ -17,9 +17,8 @@
 //
 // gives Roe's flux where the flow is isentropic (j <= j0: smooth flow, where j is of the order
 // of the reconstruction's truncation error) and HLLEW through shocks (j >= j1). The dead band
-// below j0 makes the smooth regions cost Roe alone; there the bound
-// j <= |dp| / p_min + gamma |drho| / rho_min (|ln(a/b)| <= |a - b| / min(a, b)) decides without
-// a logarithm. The paper gives the idea,
+// below j0 makes the smooth regions cost Roe alone; there a bound of j by the series of the
+// logarithms (hllewFluxes) decides without one. The paper gives the idea,
 // not the function: this ramp and its defaults are gustwb's choice.
 //
 //   flux: {plugin: hllew, entropy_switch: 0.01, entropy_fix: 0.1, entropy_fix_linear: 0.1}
@@ -65,34 +64,91 @@ class Hllew final : public gustwb::FluxScheme {
                                                const gustwb::FaceFluxes& out) {
     using namespace gustwb::euler;
     // Roe's flux on every face first (one vectorised loop), then the faces whose entropy jump
-    // may exceed j0 again, blended. The jump's bound, multiplied out:
-    // |dp| rho_min + gamma |drho| p_min <= j0 p_min rho_min.
+    // may exceed j0 again, blended. Which may: ln(b / a) = 2 atanh(x) = 2 (x + x^3 / 3 + ...),
+    // x = (b - a) / (b + a), so that
+    //
+    //   j = |ln(p_R / p_L) - gamma ln(rho_R / rho_L)|
+    //     <= 2 |x_p - gamma x_rho| + (2/3) (|x_p|^3 + gamma |x_rho|^3)
+    //        + (2/5) (|x_p|^5 / (1 - x_p^2) + gamma |x_rho|^5 / (1 - x_rho^2)),
+    //
+    // a bound that keeps the cancellation of the two logarithms where the flow is isentropic
+    // (a bound of each term alone, |dp| / p_min + gamma |drho| / rho_min, sent 29 % of the
+    // faces of the ONERA M6 wing's to the logarithms, of which one in eight was blended). A
+    // face below j0 by more than the bound's rounding (1e-12) is Roe's as before, bit for bit.
     roeFluxes(in, out, gamma, fix, "hllew");
-    for (std::size_t k = 0; k < in.n; ++k) {
-      const Primitive l{in.rho_l[k], in.u_l[k], in.v_l[k], in.w_l[k], in.p_l[k]};
-      const Primitive r{in.rho_r[k], in.u_r[k], in.v_r[k], in.w_r[k], in.p_r[k]};
-      const double p_min = std::min(l.p, r.p), rho_min = std::min(l.rho, r.rho);
-      if (std::abs(r.p - l.p) * rho_min + gamma * std::abs(r.rho - l.rho) * p_min <=
-          j0 * p_min * rho_min)
-        continue;
-      const double jump = std::abs(std::log(r.p / l.p) - gamma * std::log(r.rho / l.rho));
-      const double theta = std::clamp((jump - j0) / (j1 - j0), 0.0, 1.0);
-      if (theta == 0.0) continue;
-      const Face f{in.nx[k], in.ny[k], in.nz[k], in.vn_grid[k]};
-      const Conserved fl = exactFlux(l, f, gamma), fr = exactFlux(r, f, gamma);
-      const RoeWaves w = roeWaves(l, r, f, gamma);
-      const Conserved roe = roeFlux(fl, fr, w, fix);
-      const SignalSpeeds b = einfeldtSpeeds(l, r, f, gamma, w);
-      const Conserved hlle = hlleFlux(fl, fr, conserved(l, gamma), conserved(r, gamma), b);
-      const double restore = b.plus * b.minus / (b.plus - b.minus) * w.a / (w.a + std::abs(w.U));
-      Conserved blended;
-      for (int m = 0; m < 5; ++m) {
-        const double hllew = hlle[m] - restore * (w.entropy[m] + w.shear[m]);
-        blended[m] = (1.0 - theta) * roe[m] + theta * hllew;
+    for (std::size_t k0 = 0; k0 < in.n; k0 += kChunk) {
+      const std::size_t n = std::min(kChunk, in.n - k0);
+      // The bound of every face of the chunk (one vectorised loop).
+      double bound[kChunk];
+      for (std::size_t c = 0; c < n; ++c) {
+        const std::size_t k = k0 + c;
+        const double x_p = (in.p_r[k] - in.p_l[k]) / (in.p_r[k] + in.p_l[k]);
+        const double x_rho = (in.rho_r[k] - in.rho_l[k]) / (in.rho_r[k] + in.rho_l[k]);
+        const double a_p = std::abs(x_p), a_rho = std::abs(x_rho);
+        const double p3 = a_p * a_p * a_p, rho3 = a_rho * a_rho * a_rho;
+        bound[c] = 2.0 * std::abs(x_p - gamma * x_rho) + (2.0 / 3.0) * (p3 + gamma * rho3) +
+                   0.4 * (p3 * a_p * a_p / (1.0 - a_p * a_p) +
+                          gamma * rho3 * a_rho * a_rho / (1.0 - a_rho * a_rho));
       }
-      storeFlux(out, k, blended, in.area[k]);
+      // The faces above j0, their theta from the logarithms, gathered (few: a shock's).
+      Batch b;
+      for (std::size_t c = 0; c < n; ++c) {
+        if (bound[c] + 1e-12 <= j0) continue;
+        const std::size_t k = k0 + c;
+        const double jump =
+            std::abs(std::log(in.p_r[k] / in.p_l[k]) - gamma * std::log(in.rho_r[k] / in.rho_l[k]));
+        const double theta = std::clamp((jump - j0) / (j1 - j0), 0.0, 1.0);
+        if (theta == 0.0) continue;
+        b.add(in, k, theta);
+      }
+      // Their blend (one vectorised loop over the gathered faces), written back.
+      for (std::size_t m = 0; m < b.n; ++m) {
+        const Primitive l{b.rho_l[m], b.u_l[m], b.v_l[m], b.w_l[m], b.p_l[m]};
+        const Primitive r{b.rho_r[m], b.u_r[m], b.v_r[m], b.w_r[m], b.p_r[m]};
+        const Face f{b.nx[m], b.ny[m], b.nz[m], b.vn_grid[m]};
+        const Conserved fl = exactFlux(l, f, gamma), fr = exactFlux(r, f, gamma);
+        const RoeWaves w = roeWaves(l, r, f, gamma);
+        const Conserved roe = roeFlux(fl, fr, w, fix);
+        const SignalSpeeds s = einfeldtSpeeds(l, r, f, gamma, w);
+        const Conserved hlle = hlleFlux(fl, fr, conserved(l, gamma), conserved(r, gamma), s);
+        const double restore = s.plus * s.minus / (s.plus - s.minus) * w.a / (w.a + std::abs(w.U));
+        const double theta = b.theta[m];
+        for (int q = 0; q < 5; ++q) {
+          const double hllew = hlle[q] - restore * (w.entropy[q] + w.shear[q]);
+          b.flux[q][m] = ((1.0 - theta) * roe[q] + theta * hllew) * b.area[m];
+        }
+      }
+      for (std::size_t m = 0; m < b.n; ++m) {
+        const std::size_t k = b.face[m];
+        out.mass[k] = b.flux[0][m];
+        out.momentum_x[k] = b.flux[1][m];
+        out.momentum_y[k] = b.flux[2][m];
+        out.momentum_z[k] = b.flux[3][m];
+        out.energy[k] = b.flux[4][m];
+      }
     }
   }
+
+  // The faces of a chunk that are blended, their states gathered into arrays of their own.
+  static constexpr std::size_t kChunk = 64;
+  struct Batch {
+    std::size_t n = 0;
+    std::size_t face[kChunk];
+    double rho_l[kChunk], u_l[kChunk], v_l[kChunk], w_l[kChunk], p_l[kChunk];
+    double rho_r[kChunk], u_r[kChunk], v_r[kChunk], w_r[kChunk], p_r[kChunk];
+    double nx[kChunk], ny[kChunk], nz[kChunk], vn_grid[kChunk], area[kChunk], theta[kChunk];
+    double flux[5][kChunk];
+    void add(const gustwb::FaceStates& in, std::size_t k, double t) {
+      face[n] = k;
+      rho_l[n] = in.rho_l[k], u_l[n] = in.u_l[k], v_l[n] = in.v_l[k], w_l[n] = in.w_l[k];
+      p_l[n] = in.p_l[k];
+      rho_r[n] = in.rho_r[k], u_r[n] = in.u_r[k], v_r[n] = in.v_r[k], w_r[n] = in.w_r[k];
+      p_r[n] = in.p_r[k];
+      nx[n] = in.nx[k], ny[n] = in.ny[k], nz[n] = in.nz[k], vn_grid[n] = in.vn_grid[k];
+      area[n] = in.area[k], theta[n] = t;
+      ++n;
+    }
+  };
 
   double switch_;                  // relative entropy jump for the full HLLEW flux, j1
   double j0_;                      // ... and below which the flux is Roe's
