@@ -39,27 +39,69 @@ const Ranks& Ranks::single() {
   return one;
 }
 
-void Ranks::shareBlocks(const std::vector<int>& owner,
-                        std::vector<std::vector<double>>& data) const {
-  if (!distributed()) return;
-  const double t0 = MPI_Wtime();
-  std::vector<int> counts(std::size_t(size_), 0), displacements(std::size_t(size_), 0);
+namespace {
+
+// Each rank's count of doubles in a gather of per-block data and where its section begins in the
+// rank-ordered whole (each rank's section holds its blocks in block order).
+struct RankSections {
+  std::vector<int> counts, displacements;
+  std::size_t total = 0;
+};
+
+RankSections rankSections(const std::vector<int>& owner,
+                          const std::vector<std::vector<double>>& data, int ranks) {
+  RankSections s;
+  s.counts.assign(std::size_t(ranks), 0);
+  s.displacements.assign(std::size_t(ranks), 0);
   for (std::size_t b = 0; b < data.size(); ++b)
-    counts[std::size_t(owner[b])] += int(data[b].size());
-  for (int r = 1; r < size_; ++r)
-    displacements[std::size_t(r)] = displacements[std::size_t(r - 1)] + counts[std::size_t(r - 1)];
-  std::vector<double> mine, all(std::size_t(displacements.back() + counts.back()));
+    s.counts[std::size_t(owner[b])] += int(data[b].size());
+  for (int r = 1; r < ranks; ++r)
+    s.displacements[std::size_t(r)] =
+        s.displacements[std::size_t(r - 1)] + s.counts[std::size_t(r - 1)];
+  s.total = std::size_t(s.displacements.back() + s.counts.back());
+  return s;
+}
+
+// This rank's blocks in block order in one buffer; with `release`, each block's own freed as it is
+// packed (so that it is held once, not twice).
+std::vector<double> packOwn(const std::vector<int>& owner, std::vector<std::vector<double>>& data,
+                            int rank, bool release) {
+  std::size_t n = 0;
   for (std::size_t b = 0; b < data.size(); ++b)
-    if (owner[b] == rank_) mine.insert(mine.end(), data[b].begin(), data[b].end());
-  MPI_Allgatherv(mine.data(), int(mine.size()), MPI_DOUBLE, all.data(), counts.data(),
-                 displacements.data(), MPI_DOUBLE, MPI_COMM_WORLD);
-  // Each rank's section holds its blocks in block order.
-  std::vector<std::size_t> at(displacements.begin(), displacements.end());
+    if (owner[b] == rank) n += data[b].size();
+  std::vector<double> mine;
+  mine.reserve(n);
+  for (std::size_t b = 0; b < data.size(); ++b) {
+    if (owner[b] != rank) continue;
+    mine.insert(mine.end(), data[b].begin(), data[b].end());
+    if (release) std::vector<double>().swap(data[b]);
+  }
+  return mine;
+}
+
+// Each block's data from the rank-ordered whole.
+void unpackBlocks(const std::vector<int>& owner, const std::vector<double>& all,
+                  const RankSections& sections, std::vector<std::vector<double>>& data) {
+  std::vector<std::size_t> at(sections.displacements.begin(), sections.displacements.end());
   for (std::size_t b = 0; b < data.size(); ++b) {
     std::size_t& from = at[std::size_t(owner[b])];
     std::copy_n(all.begin() + std::ptrdiff_t(from), data[b].size(), data[b].begin());
     from += data[b].size();
   }
+}
+
+}  // namespace
+
+void Ranks::shareBlocks(const std::vector<int>& owner,
+                        std::vector<std::vector<double>>& data) const {
+  if (!distributed()) return;
+  const double t0 = MPI_Wtime();
+  const RankSections sections = rankSections(owner, data, size_);
+  const std::vector<double> mine = packOwn(owner, data, rank_, false);
+  std::vector<double> all(sections.total);
+  MPI_Allgatherv(mine.data(), int(mine.size()), MPI_DOUBLE, all.data(), sections.counts.data(),
+                 sections.displacements.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  unpackBlocks(owner, all, sections, data);
   shared_seconds_ += MPI_Wtime() - t0;
 }
 
@@ -67,40 +109,15 @@ void Ranks::gatherBlocks(const std::vector<int>& owner,
                          std::vector<std::vector<double>>& data) const {
   if (!distributed()) return;
   const double t0 = MPI_Wtime();
-  // This rank's blocks in one buffer; on the others each block's own freed as it is packed (what
-  // they gather is the size of their share of the flow: it is held once, not twice).
-  std::size_t n_mine = 0;
-  for (std::size_t b = 0; b < data.size(); ++b)
-    if (owner[b] == rank_) n_mine += data[b].size();
-  std::vector<double> mine;
-  mine.reserve(n_mine);
-  for (std::size_t b = 0; b < data.size(); ++b) {
-    if (owner[b] != rank_) continue;
-    mine.insert(mine.end(), data[b].begin(), data[b].end());
-    if (rank_ != 0) std::vector<double>().swap(data[b]);
-  }
-  std::vector<int> counts, displacements;
-  std::vector<double> all;
-  if (rank_ == 0) {
-    counts.assign(std::size_t(size_), 0);
-    displacements.assign(std::size_t(size_), 0);
-    for (std::size_t b = 0; b < data.size(); ++b)
-      counts[std::size_t(owner[b])] += int(data[b].size());
-    for (int r = 1; r < size_; ++r)
-      displacements[std::size_t(r)] =
-          displacements[std::size_t(r - 1)] + counts[std::size_t(r - 1)];
-    all.resize(std::size_t(displacements.back() + counts.back()));
-  }
-  MPI_Gatherv(mine.data(), int(mine.size()), MPI_DOUBLE, all.data(), counts.data(),
-              displacements.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
-  if (rank_ == 0) {
-    std::vector<std::size_t> at(displacements.begin(), displacements.end());
-    for (std::size_t b = 0; b < data.size(); ++b) {
-      std::size_t& from = at[std::size_t(owner[b])];
-      std::copy_n(all.begin() + std::ptrdiff_t(from), data[b].size(), data[b].begin());
-      from += data[b].size();
-    }
-  }
+  const bool root = rank_ == 0;
+  // Rank 0 sizes the gather by its blocks' sizes; the others send theirs and keep nothing.
+  RankSections sections;
+  if (root) sections = rankSections(owner, data, size_);
+  const std::vector<double> mine = packOwn(owner, data, rank_, !root);
+  std::vector<double> all(sections.total);
+  MPI_Gatherv(mine.data(), int(mine.size()), MPI_DOUBLE, all.data(), sections.counts.data(),
+              sections.displacements.data(), MPI_DOUBLE, 0, MPI_COMM_WORLD);
+  if (root) unpackBlocks(owner, all, sections, data);
   shared_seconds_ += MPI_Wtime() - t0;
 }
 
