@@ -38,6 +38,11 @@ for n in "${counts[@]}"; do
 done
 if [ "$mode" = ranks ]; then
   grep -q "ranks: 2 (" "$work/n2.log" || { echo "the run at 2 ranks did not spread its blocks"; cat "$work/n2.log"; exit 1; }
+  # The end of the log: each rank's message seconds and peak memory (a rank's share of the storage).
+  for r in 0 1; do
+    grep -Eq "rank $r: [0-9.]+ s in halo messages, [0-9.]+ s in shared block data, peak memory [1-9][0-9]* MiB" "$work/n2.log" ||
+      { echo "the run at 2 ranks does not give rank $r's timing and peak memory"; cat "$work/n2.log"; exit 1; }
+  done
 else
   grep -q "threads: 2 (" "$work/n2.log" || { echo "the run at 2 threads did not spread its blocks"; cat "$work/n2.log"; exit 1; }
 fi
