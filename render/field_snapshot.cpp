@@ -1,5 +1,6 @@
 #include "render/field_snapshot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -87,6 +88,14 @@ vtkSmartPointer<vtkStructuredGrid> volumeBlock(const CfdModel& model, std::size_
 // Mach.
 constexpr std::size_t kWallFaceValues = 4 * 3 + 4 * 3 + 2;
 
+// Block bi's wall faces (the same on every rank: its boundaries).
+std::size_t wallFaceCount(const CfdModel& model, std::size_t bi) {
+  std::size_t n = 0;
+  for (const flow::FaceBoundary& fb : model.solver().boundaries().faces()[bi])
+    n += std::size_t(std::count(fb.kind.begin(), fb.kind.end(), flow::BoundaryKind::SlipWall));
+  return n;
+}
+
 // Block bi's wall faces, kWallFaceValues each: what wallSurface draws, from the block's owner.
 std::vector<double> wallFaces(const CfdModel& model, std::size_t bi) {
   const flow::FlowBlock& b = model.solver().blocks()[bi];
@@ -131,13 +140,10 @@ vtkSmartPointer<vtkPolyData> wallSurface(const CfdModel& model) {
   for (std::size_t bi = 0; bi < blocks.size(); ++bi)
     if (threads.owns(bi)) faces[bi] = wallFaces(model, bi);
   if (threads.ranks().distributed()) {
-    // Each block's count first (rank 0 sizes the gather by it), then its faces.
-    std::vector<std::vector<double>> counts(blocks.size(), std::vector<double>(1, 0.0));
-    for (std::size_t bi = 0; bi < blocks.size(); ++bi) counts[bi][0] = double(faces[bi].size());
-    threads.ranks().gatherBlocks(threads.owner(), counts);
+    // Rank 0 sizes the others' blocks by their wall faces, known on every rank.
     if (threads.ranks().rank() == 0)
       for (std::size_t bi = 0; bi < blocks.size(); ++bi)
-        faces[bi].resize(std::size_t(counts[bi][0]));
+        if (!threads.owns(bi)) faces[bi].resize(kWallFaceValues * wallFaceCount(model, bi));
     threads.ranks().gatherBlocks(threads.owner(), faces);
   }
   auto wall = vtkSmartPointer<vtkPolyData>::New();

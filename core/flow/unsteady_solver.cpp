@@ -261,21 +261,42 @@ auto levelArrays(Level& l) {
                     &l.grid.x, &l.grid.y, &l.grid.z, &l.swept[0], &l.swept[1], &l.swept[2]};
 }
 
+// The sizes of those arrays for block b, from its grid alone (the same on every rank, whoever
+// holds the levels): cells with halos, cells, points, and each direction's faces.
+std::array<std::size_t, 12> levelSizes(const FlowBlock& b) {
+  const std::size_t n = b.size(), points = b.grid.pointCount();
+  return {n,
+          n,
+          n,
+          n,
+          n,
+          b.metrics.volume.size(),
+          points,
+          points,
+          points,
+          b.metrics.faces[0].x.size(),
+          b.metrics.faces[1].x.size(),
+          b.metrics.faces[2].x.size()};
+}
+
 }  // namespace
 
 void UnsteadyFlow::save(io::ByteWriter& out) const {
   out.put<std::uint8_t>(moving_ ? 1 : 0);
   out.put<std::uint64_t>(now_.size());
   const parallel::BlockThreads& threads = solver_.threads();
-  if (!threads.ranks().distributed()) {
-    // The size of what follows, so that the writer takes it in one allocation (the levels are
-    // the flow's size twice over: growing by doubling would hold up to twice that).
+  const auto& blocks = solver_.blocks();
+  const bool root = threads.ranks().rank() == 0;
+  // What follows sized first, so that the writer takes it in one allocation (the levels are the
+  // flow's size twice over: growing by doubling would hold up to twice that).
+  if (root) {
     std::size_t size = out.bytes().size();
-    for (const auto* levels : {&now_, &before_})
-      for (const Level& l : *levels)
-        for (const auto* a : levelArrays(l))
-          size += sizeof(std::uint64_t) + a->size() * sizeof(double);
+    for (const FlowBlock& b : blocks)
+      for (const std::size_t n : levelSizes(b))
+        size += 2 * (sizeof(std::uint64_t) + sizeof(double) * n);
     out.reserve(size);
+  }
+  if (!threads.ranks().distributed()) {
     for (const auto* levels : {&now_, &before_})
       for (const Level& l : *levels)
         for (const auto* a : levelArrays(l)) out.putDoubles(*a);
@@ -283,45 +304,26 @@ void UnsteadyFlow::save(io::ByteWriter& out) const {
   }
   // Each block's two levels from its owner to rank 0 (collective), which writes them as one rank
   // would (the checkpoint is rank 0's: coupled_run.cpp); the others' bytes stop here. Rank 0
-  // holds no levels of the others' blocks: their owners send the arrays' sizes first.
-  const bool root = threads.ranks().rank() == 0;
-  constexpr std::size_t kArrays = 2 * 12;  // levelArrays of n and n - 1
-  std::vector<std::vector<double>> sizes(now_.size());
-  for (std::size_t bi = 0; bi < now_.size(); ++bi) {
-    if (!root && !threads.owns(bi)) continue;
-    sizes[bi].assign(kArrays, 0.0);
-    if (!threads.owns(bi)) continue;
-    std::size_t k = 0;
-    for (const auto* levels : {&now_, &before_})
-      for (const auto* a : levelArrays((*levels)[bi])) sizes[bi][k++] = double(a->size());
-  }
-  threads.ranks().gatherBlocks(threads.owner(), sizes);
+  // holds no levels of the others' blocks: it sizes them by their grids.
   std::vector<std::vector<double>> data(now_.size());
   for (std::size_t bi = 0; bi < now_.size(); ++bi) {
-    if (!root && !threads.owns(bi)) continue;
-    if (!threads.owns(bi)) {
+    if (threads.owns(bi)) {
+      for (const auto* levels : {&now_, &before_})
+        for (const auto* a : levelArrays((*levels)[bi]))
+          data[bi].insert(data[bi].end(), a->begin(), a->end());
+    } else if (root) {
       std::size_t n = 0;
-      for (const double count : sizes[bi]) n += std::size_t(count);
+      for (const std::size_t count : levelSizes(blocks[bi])) n += 2 * count;
       data[bi].resize(n);
-      continue;
     }
-    for (const auto* levels : {&now_, &before_})
-      for (const auto* a : levelArrays((*levels)[bi]))
-        data[bi].insert(data[bi].end(), a->begin(), a->end());
   }
   threads.ranks().gatherBlocks(threads.owner(), data);
   if (!root) return;
-  std::size_t size = out.bytes().size();
-  for (const auto& s : sizes)
-    for (const double count : s)
-      size += sizeof(std::uint64_t) + std::size_t(count) * sizeof(double);
-  out.reserve(size);
   std::vector<const double*> at(now_.size());
   for (std::size_t bi = 0; bi < now_.size(); ++bi) at[bi] = data[bi].data();
-  for (std::size_t level = 0; level < 2; ++level)
+  for (int level = 0; level < 2; ++level)
     for (std::size_t bi = 0; bi < now_.size(); ++bi)
-      for (std::size_t a = 0; a < kArrays / 2; ++a) {
-        const auto n = std::size_t(sizes[bi][level * kArrays / 2 + a]);
+      for (const std::size_t n : levelSizes(blocks[bi])) {
         out.putDoubles(std::span<const double>(at[bi], n));
         at[bi] += n;
       }
