@@ -52,8 +52,10 @@ void setPrimitive(FlowBlock& b, long n, const std::array<double, 5>& w) {
 //
 // On a moving face (normal speed v_f, grid motion less gust) the invariants are those of the
 // velocity relative to the face, so a uniform flow stays uniform whatever the face does.
+// s_inf = p / rho^gamma of the outside state, which the caller computes once where it is the
+// freestream's.
 std::array<double, 5> farField(const std::array<double, 5>& w, const Eigen::Vector3d& n, double v_f,
-                               const Freestream& inf) {
+                               const Freestream& inf, double s_inf) {
   const double g = inf.gamma;
   const double a_i = std::sqrt(g * w[4] / w[0]), a_o = std::sqrt(g * inf.p / inf.rho);
   const double vn_i = w[1] * n.x() + w[2] * n.y() + w[3] * n.z() - v_f;
@@ -65,7 +67,7 @@ std::array<double, 5> farField(const std::array<double, 5>& w, const Eigen::Vect
   const double vn = 0.5 * (r_plus + r_minus);
   const double a = 0.25 * (g - 1.0) * (r_plus - r_minus);
   const bool out = vn > 0.0;
-  const double s = out ? w[4] / std::pow(w[0], g) : inf.p / std::pow(inf.rho, g);
+  const double s = out ? w[4] / std::pow(w[0], g) : s_inf;
   const double rho = std::pow(a * a / (g * s), 1.0 / (g - 1.0));
   const Eigen::Vector3d u_side =
       out ? Eigen::Vector3d(w[1], w[2], w[3]) : Eigen::Vector3d(inf.u, inf.v, inf.w);
@@ -319,6 +321,7 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
           std::copy(w.begin(), w.end(), out);
         },
         kVars, received);
+  const double s_inf = inf.p / std::pow(inf.rho, inf.gamma);  // the far field's entropy
   threads.forEach(blocks.size(), [&](std::size_t bi, int) {
     FlowBlock& b = blocks[bi];
     for (const FaceBoundary& fb : faces_[bi]) {
@@ -326,11 +329,18 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
         for (long a = 0; a < fb.extent[0]; ++a) {
           const BoundaryKind kind = fb.kind[std::size_t(a + fb.extent[0] * c)];
           if (kind == BoundaryKind::Interface || kind == BoundaryKind::Thin) continue;
+          // A wall or a symmetry plane mirrors each layer's cell; the other kinds set every
+          // halo layer to one state from the cell next to the face, computed once.
+          const bool mirror = kind == BoundaryKind::SlipWall || kind == BoundaryKind::Symmetry;
           for (int layer = 1; layer <= kHalo; ++layer) {
-            const auto in = faceCell(
-                b, fb.face, a, c,
-                kind == BoundaryKind::SlipWall || kind == BoundaryKind::Symmetry ? layer : 1);
             const auto out = faceCell(b, fb.face, a, c, -layer);
+            if (!mirror && layer > 1) {
+              const auto first = faceCell(b, fb.face, a, c, -1);
+              setPrimitive(b, b.index(out[0], out[1], out[2]),
+                           primitive(b, b.index(first[0], first[1], first[2])));
+              continue;
+            }
+            const auto in = faceCell(b, fb.face, a, c, mirror ? layer : 1);
             std::array<double, 5> w = primitive(b, b.index(in[0], in[1], in[2]));
             switch (kind) {
               case BoundaryKind::SlipWall:
@@ -370,9 +380,13 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
               }
               case BoundaryKind::FarField: {
                 const Eigen::Vector3d S = outwardArea(b, fb.face, a, c);
-                w = farField(
-                    w, S.normalized(), outwardNormalSpeed(b, fb.face, a, c, S.norm()),
-                    inf.vortex.on ? farFieldState(inf, boundaryFaceCentre(b, fb.face, a, c)) : inf);
+                const double v_f = outwardNormalSpeed(b, fb.face, a, c, S.norm());
+                if (inf.vortex.on) {
+                  const Freestream o = farFieldState(inf, boundaryFaceCentre(b, fb.face, a, c));
+                  w = farField(w, S.normalized(), v_f, o, o.p / std::pow(o.rho, o.gamma));
+                } else {
+                  w = farField(w, S.normalized(), v_f, inf, s_inf);
+                }
                 break;
               }
               case BoundaryKind::Outflow: {

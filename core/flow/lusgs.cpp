@@ -24,11 +24,22 @@ void conservedFromPrimitive(FlowBlock& b, double gamma) {
   }
 }
 
-void primitiveFromConserved(FlowBlock& b, double gamma) {
+namespace {
+
+// W from Q on the interior cells, line by line; with `update`, Q += dQ first, cell by cell in
+// the same pass (the halos' Q, which the boundaries' W replaces, is left as it is).
+template <bool update>
+void primitiveOfInterior(FlowBlock& b, double gamma) {
   const int a = b.contiguous();
   const long n = b.cells[a];
   forEachLine(b, [&](const std::array<long, 3>& ijk) {
     const long m0 = b.index(ijk[0], ijk[1], ijk[2]);
+    if constexpr (update)
+      for (int v = 0; v < kVars; ++v) {
+        double* q = b.Q.v[v].data() + m0;
+        const double* dq = b.dQ.v[v].data() + m0;
+        for (long i = 0; i < n; ++i) q[i] += dq[i];
+      }
     for (long i = 0; i < n; ++i) {
       const long m = m0 + i;
       const double rho = b.Q.v[0][m];
@@ -49,6 +60,16 @@ void primitiveFromConserved(FlowBlock& b, double gamma) {
       b.W.v[4][m] = p;
     }
   });
+}
+
+}  // namespace
+
+void primitiveFromConserved(FlowBlock& b, double gamma) {
+  primitiveOfInterior<false>(b, gamma);
+}
+
+void updateConserved(FlowBlock& b, double gamma) {
+  primitiveOfInterior<true>(b, gamma);
 }
 
 void LuSgs::solve(FlowBlock& b, double cfl, double omega) {
@@ -237,8 +258,7 @@ void LuSgs::sweepPoints(FlowBlock& b) {
     return std::array<double*, 5>{T[0].data(), T[1].data(), T[2].data(), T[3].data(), T[4].data()};
   };
 
-  for (auto& v : b.dQ.v) std::fill(v.begin(), v.end(), 0.0);
-  // Forward sweep.
+  // Forward sweep: it sets dQ* of every interior cell (the halos' dQ is never read).
   forEachLine(b, [&](const std::array<long, 3>& ijk) {
     const Line L = line(ijk);
     for (int k = 1; k < n_dirs; ++k)

@@ -100,5 +100,7 @@ inline void LuSgs::addNeighbour(const FlowBlock& b, double rhs[5], long m_j, int
 // the block and cell when a density or pressure is not positive.
 void conservedFromPrimitive(FlowBlock& b, double gamma);
 void primitiveFromConserved(FlowBlock& b, double gamma);
+// Q += dQ on the interior cells, then W from Q as primitiveFromConserved.
+void updateConserved(FlowBlock& b, double gamma);
 
 }  // namespace gustwb::flow

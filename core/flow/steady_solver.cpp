@@ -261,9 +261,7 @@ void FlowSolver::relax(double cfl, double omega) {
   threads_.forEach(blocks_.size(), [&](std::size_t bi, int slot) {
     FlowBlock& b = blocks_[bi];
     lusgs_[std::size_t(slot)].solve(b, cfl, omega);
-    for (int v = 0; v < kVars; ++v)
-      for (std::size_t m = 0; m < b.size(); ++m) b.Q.v[v][m] += b.dQ.v[v][m];
-    primitiveFromConserved(b, freestream_.gamma);
+    updateConserved(b, freestream_.gamma);
   });
 }
 
