@@ -238,7 +238,7 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
   threads.forEach(blocks, [&](std::size_t bi, int) {
     const FlowBlock& c = coarse.blocks()[bi];
     FlowBlock& f = fine.blocks()[bi];
-    const Field& iq = restricted_[level][bi];
+    Field& iq = restricted_[level][bi];
     const std::array<long, 3> r = {f.cells[0] / c.cells[0], f.cells[1] / c.cells[1],
                                    f.cells[2] / c.cells[2]};
     // Per direction and fine index: the offsets of the home coarse cell and of its neighbour
@@ -258,8 +258,20 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
         toward[d][std::size_t(x)] = (n < 0 || n >= c.cells[d] ? h : n) * c.stride[d];
       }
     }
-    const long base = c.index(0, 0, 0);
+    // The coarse correction Q_H - I Q_h of every coarse cell, once (not once a child and
+    // corner), in the place of I Q_h, and each corner's weight, the product over the coarsened
+    // directions in their order.
+    Field& dQ_H = iq;
+    for (int v = 0; v < kVars; ++v)
+      for (std::size_t m = 0; m < c.size(); ++m) dQ_H.v[v][m] = c.Q.v[v][m] - iq.v[v][m];
     const int corners = 1 << n_coarsened;
+    std::array<double, 8> weight{};
+    for (int corner = 0; corner < corners; ++corner) {
+      double w = 1.0;
+      for (int e = 0; e < n_coarsened; ++e) w *= (corner >> e) & 1 ? 0.25 : 0.75;
+      weight[std::size_t(corner)] = w;
+    }
+    const long base = c.index(0, 0, 0);
     for (long k = 0; k < f.cells[2]; ++k)
       for (long j = 0; j < f.cells[1]; ++j)
         for (long i = 0; i < f.cells[0]; ++i) {
@@ -269,18 +281,13 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
           for (int d = 0; d < 3; ++d) home_cell += home[d][std::size_t(x[d])];
           for (int corner = 0; corner < corners; ++corner) {
             long mc = home_cell;
-            double w = 1.0;
             for (int e = 0; e < n_coarsened; ++e) {
               const int d = coarsened[e];
-              if ((corner >> e) & 1) {
+              if ((corner >> e) & 1)
                 mc += toward[d][std::size_t(x[d])] - home[d][std::size_t(x[d])];
-                w *= 0.25;
-              } else {
-                w *= 0.75;
-              }
             }
-            for (int v = 0; v < kVars; ++v)
-              dq[v] += w * (c.Q.v[v][std::size_t(mc)] - iq.v[v][std::size_t(mc)]);
+            const double w = weight[std::size_t(corner)];
+            for (int v = 0; v < kVars; ++v) dq[v] += w * dQ_H.v[v][std::size_t(mc)];
           }
           const std::size_t mf = std::size_t(f.index(i, j, k));
           double q[5];

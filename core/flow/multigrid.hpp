@@ -45,7 +45,8 @@ class Multigrid {
   double damping_;
   int cycle_index_;
   std::vector<std::unique_ptr<FlowSolver>> coarse_;  // level 1, 2, ...
-  std::vector<std::vector<Field>> restricted_;       // I Q_h of each coarse level, per block
+  // I Q_h of each coarse level, per block; once the level is smoothed, Q_H - I Q_h in its place.
+  std::vector<std::vector<Field>> restricted_;
 };
 
 }  // namespace gustwb::flow

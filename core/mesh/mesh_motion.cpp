@@ -10,11 +10,8 @@
 
 namespace gustwb::mesh {
 
-Eigen::Vector3d RigidMotion::apply(const Eigen::Vector3d& x) const {
-  const double c = std::cos(theta), s = std::sin(theta);
-  const Eigen::Vector3d r = x - centre;
-  return centre + Eigen::Vector3d(c * r.x() + s * r.z(), r.y(), -s * r.x() + c * r.z()) +
-         translation;
+RigidMotion::Map RigidMotion::map() const {
+  return {centre, translation, std::cos(theta), std::sin(theta)};
 }
 
 GridMotion::GridMotion(std::vector<StructuredBlock> base, std::vector<Eigen::Vector3d> wall,
@@ -76,6 +73,7 @@ void GridMotion::place(const RigidMotion& rigid, std::span<const double> q,
     throw Error(
         fmt::format("grid motion: {} elastic coordinates for {} modes", q.size(), shapes_.size()));
   if (out.size() != base_.size()) out = base_;
+  const RigidMotion::Map rotate = rigid.map();
   blocks.forEach(base_.size(), [&](std::size_t bi, int) {
     if (!owns(bi))
       throw Error(fmt::format("grid motion: block '{}' is placed here but was not owned here",
@@ -86,7 +84,7 @@ void GridMotion::place(const RigidMotion& rigid, std::span<const double> q,
     for (std::size_t n = 0; n < b.pointCount(); ++n) {
       Eigen::Vector3d x(b.x[n], b.y[n], b.z[n]);
       for (std::size_t i = 0; i < shapes_.size(); ++i) x += q[i] * shapes_[i][bi][n];
-      x = rigid.apply(x);
+      x = rotate(x);
       o.x[n] = x.x();
       o.y[n] = x.y();
       o.z[n] = x.z();

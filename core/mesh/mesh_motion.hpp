@@ -32,7 +32,19 @@ struct RigidMotion {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // T [c]
 
   // R_y(theta): nose up for x aft and z up, x' = x cos + z sin, z' = -x sin + z cos.
-  Eigen::Vector3d apply(const Eigen::Vector3d& x) const;
+  Eigen::Vector3d apply(const Eigen::Vector3d& x) const { return map()(x); }
+
+  // The same map with its cosine and sine computed once, for a grid's every point.
+  struct Map {
+    Eigen::Vector3d centre, translation;
+    double c, s;
+    Eigen::Vector3d operator()(const Eigen::Vector3d& x) const {
+      const Eigen::Vector3d r = x - centre;
+      return centre + Eigen::Vector3d(c * r.x() + s * r.z(), r.y(), -s * r.x() + c * r.z()) +
+             translation;
+    }
+  };
+  Map map() const;
 };
 
 class GridMotion {
