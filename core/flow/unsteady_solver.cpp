@@ -91,7 +91,7 @@ void UnsteadyFlow::moveGrid(const std::vector<mesh::StructuredBlock>& grids) {
                   " (smaller motion per step, or a deformation that decays further from the "
                   "wall)");
     }
-    swept_next_[bi] = mesh::sweptVolumes(now_[bi].grid, b.grid);
+    swept_next_[bi] = mesh::sweptVolumes(now_[bi].grid, b.grid, b.thin);
     // A 2D block carries no flux in its thin direction, so it must stay an extrusion.
     for (int d = 0; d < 3; ++d)
       if (b.thin[d] && !isExtrusion(b.metrics, d))

@@ -20,8 +20,10 @@
 namespace gustwb::mesh {
 
 // Swept volumes of every face of the block, stored like BlockMetrics::faces (per direction, the
-// same indexing); from and to must have the same points.
+// same indexing); from and to must have the same points. The faces of the directions in `skip`
+// (a 2D block's thin one, through which no flux passes) get zero, without the work.
 std::array<std::vector<double>, 3> sweptVolumes(const StructuredBlock& from,
-                                                const StructuredBlock& to);
+                                                const StructuredBlock& to,
+                                                std::array<bool, 3> skip = {false, false, false});
 
 }  // namespace gustwb::mesh
