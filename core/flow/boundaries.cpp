@@ -149,14 +149,6 @@ Eigen::Vector3d outwardArea(const FlowBlock& b, int face, long a, long c) {
   return face % 2 == 0 ? Eigen::Vector3d(-s) : s;
 }
 
-double outwardNormalSpeed(const FlowBlock& b, int face, long a, long c, double area) {
-  const int d = face / 2;
-  if (b.grid_flux[d].empty()) return 0.0;
-  const auto f = faceIndex(b, face, a, c);
-  const double G = b.grid_flux[d][b.metrics.faces[d].index(f[0], f[1], f[2])];
-  return (face % 2 == 0 ? -G : G) / area;
-}
-
 Boundaries::Boundaries(const std::vector<FlowBlock>& blocks, const std::vector<FaceKinds>& kinds) {
   // Every boundary face cell that is not thin, with its centre.
   std::vector<FaceCentre> centres;
@@ -325,81 +317,79 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
   threads.forEach(blocks.size(), [&](std::size_t bi, int) {
     FlowBlock& b = blocks[bi];
     for (const FaceBoundary& fb : faces_[bi]) {
+      const int d = fb.face / 2;
+      const bool lower = fb.face % 2 == 0;
+      const mesh::FaceVectors& faces = b.metrics.faces[std::size_t(d)];
+      const double* G = b.grid_flux[std::size_t(d)].empty() ? nullptr : b.grid_flux[d].data();
+      // Inward from the face: the cells of layer l are m_1 + (l - 1) step, the halos' m_1 - l step.
+      const long step = lower ? b.stride[d] : -b.stride[d];
       for (long c = 0; c < fb.extent[1]; ++c)
         for (long a = 0; a < fb.extent[0]; ++a) {
           const BoundaryKind kind = fb.kind[std::size_t(a + fb.extent[0] * c)];
           if (kind == BoundaryKind::Interface || kind == BoundaryKind::Thin) continue;
+          const auto first = faceCell(b, fb.face, a, c, 1);
+          const long m_1 = b.index(first[0], first[1], first[2]);
+          // The face's outward area vector S, unit normal n and normal speed v_f = +-G / |S|.
+          Eigen::Vector3d S, n;
+          double v_f = 0.0;
+          std::size_t f = 0;
+          if (kind == BoundaryKind::SlipWall || kind == BoundaryKind::Symmetry ||
+              kind == BoundaryKind::FarField) {
+            const auto at = faceIndex(b, fb.face, a, c);
+            f = faces.index(at[0], at[1], at[2]);
+            S = Eigen::Vector3d(faces.x[f], faces.y[f], faces.z[f]);
+            if (lower) S = -S;
+            n = S.normalized();
+            if (G) v_f = (lower ? -G[f] : G[f]) / S.norm();
+          }
           // A wall or a symmetry plane mirrors each layer's cell; the other kinds set every
           // halo layer to one state from the cell next to the face, computed once.
-          const bool mirror = kind == BoundaryKind::SlipWall || kind == BoundaryKind::Symmetry;
+          if (kind != BoundaryKind::SlipWall && kind != BoundaryKind::Symmetry) {
+            std::array<double, 5> w = primitive(b, m_1);
+            if (kind == BoundaryKind::FarField) {
+              if (inf.vortex.on) {
+                const Freestream o = farFieldState(inf, boundaryFaceCentre(b, fb.face, a, c));
+                w = farField(w, n, v_f, o, o.p / std::pow(o.rho, o.gamma));
+              } else {
+                w = farField(w, n, v_f, inf, s_inf);
+              }
+            } else if (kind == BoundaryKind::Outflow) {
+              const double speed2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
+              if (speed2 < inf.gamma * w[4] / w[0]) w[4] = inf.p;  // subsonic: p from outside
+            }
+            for (int layer = 1; layer <= kHalo; ++layer) setPrimitive(b, m_1 - layer * step, w);
+            continue;
+          }
+          // The wall's velocity (no slip): normal, the grid flux's (GCL-consistent, less any
+          // gust); tangential, the mean of the face's corner points' velocity.
+          Eigen::Vector3d wall = Eigen::Vector3d::Zero();
+          const bool no_slip = kind == BoundaryKind::SlipWall && no_slip_;
+          if (no_slip) {
+            wall = v_f * n;
+            if (!b.point_velocity.x.empty()) {
+              const auto at = faceIndex(b, fb.face, a, c);
+              const Eigen::Vector3d v = mesh::faceCentre(b.point_velocity, d, at[0], at[1], at[2]);
+              wall += v - v.dot(n) * n;
+            }
+          }
           for (int layer = 1; layer <= kHalo; ++layer) {
-            const auto out = faceCell(b, fb.face, a, c, -layer);
-            if (!mirror && layer > 1) {
-              const auto first = faceCell(b, fb.face, a, c, -1);
-              setPrimitive(b, b.index(out[0], out[1], out[2]),
-                           primitive(b, b.index(first[0], first[1], first[2])));
-              continue;
+            std::array<double, 5> w = primitive(b, m_1 + (layer - 1) * step);
+            if (no_slip) {
+              w[1] = 2.0 * wall.x() - w[1];
+              w[2] = 2.0 * wall.y() - w[2];
+              w[3] = 2.0 * wall.z() - w[3];
+              if (!adiabatic_) {
+                const double theta = std::max(2.0 * wall_theta_ - w[4] / w[0], 0.5 * wall_theta_);
+                w[0] = w[4] / theta;
+              }
+            } else {
+              // Mirrored about the face as it moves: the relative normal velocity flips.
+              const double vn = w[1] * n.x() + w[2] * n.y() + w[3] * n.z() - v_f;
+              w[1] -= 2.0 * vn * n.x();
+              w[2] -= 2.0 * vn * n.y();
+              w[3] -= 2.0 * vn * n.z();
             }
-            const auto in = faceCell(b, fb.face, a, c, mirror ? layer : 1);
-            std::array<double, 5> w = primitive(b, b.index(in[0], in[1], in[2]));
-            switch (kind) {
-              case BoundaryKind::SlipWall:
-                if (no_slip_) {
-                  const Eigen::Vector3d S = outwardArea(b, fb.face, a, c);
-                  const Eigen::Vector3d n = S.normalized();
-                  // The wall's velocity: normal, the grid flux's (GCL-consistent, less any
-                  // gust); tangential, the mean of the face's corner points' velocity.
-                  Eigen::Vector3d wall = outwardNormalSpeed(b, fb.face, a, c, S.norm()) * n;
-                  if (!b.point_velocity.x.empty()) {
-                    const auto f = faceIndex(b, fb.face, a, c);
-                    const Eigen::Vector3d v =
-                        mesh::faceCentre(b.point_velocity, fb.face / 2, f[0], f[1], f[2]);
-                    wall += v - v.dot(n) * n;
-                  }
-                  w[1] = 2.0 * wall.x() - w[1];
-                  w[2] = 2.0 * wall.y() - w[2];
-                  w[3] = 2.0 * wall.z() - w[3];
-                  if (!adiabatic_) {
-                    const double theta =
-                        std::max(2.0 * wall_theta_ - w[4] / w[0], 0.5 * wall_theta_);
-                    w[0] = w[4] / theta;
-                  }
-                  break;
-                }
-                [[fallthrough]];
-              case BoundaryKind::Symmetry: {
-                // Mirrored about the face as it moves: the relative normal velocity flips.
-                const Eigen::Vector3d S = outwardArea(b, fb.face, a, c);
-                const Eigen::Vector3d n = S.normalized();
-                const double vn = w[1] * n.x() + w[2] * n.y() + w[3] * n.z() -
-                                  outwardNormalSpeed(b, fb.face, a, c, S.norm());
-                w[1] -= 2.0 * vn * n.x();
-                w[2] -= 2.0 * vn * n.y();
-                w[3] -= 2.0 * vn * n.z();
-                break;
-              }
-              case BoundaryKind::FarField: {
-                const Eigen::Vector3d S = outwardArea(b, fb.face, a, c);
-                const double v_f = outwardNormalSpeed(b, fb.face, a, c, S.norm());
-                if (inf.vortex.on) {
-                  const Freestream o = farFieldState(inf, boundaryFaceCentre(b, fb.face, a, c));
-                  w = farField(w, S.normalized(), v_f, o, o.p / std::pow(o.rho, o.gamma));
-                } else {
-                  w = farField(w, S.normalized(), v_f, inf, s_inf);
-                }
-                break;
-              }
-              case BoundaryKind::Outflow: {
-                const double speed2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
-                if (speed2 < inf.gamma * w[4] / w[0]) w[4] = inf.p;  // subsonic: p from outside
-                break;
-              }
-              case BoundaryKind::Extrapolate:
-              case BoundaryKind::Thin:
-              case BoundaryKind::Interface:
-                break;
-            }
-            setPrimitive(b, b.index(out[0], out[1], out[2]), w);
+            setPrimitive(b, m_1 - layer * step, w);
           }
         }
     }

@@ -160,10 +160,6 @@ inline Eigen::Vector3d boundaryFaceCentre(const FlowBlock& b, int face, long a, 
 // The outward area vector of face `face` at face cell (a, c) [c^2].
 Eigen::Vector3d outwardArea(const FlowBlock& b, int face, long a, long c);
 
-// The outward normal speed of that face, G_f / area: grid motion less gust [V_inf]; zero on a
-// fixed grid.
-double outwardNormalSpeed(const FlowBlock& b, int face, long a, long c, double area);
-
 BoundaryKind boundaryKind(const std::string& name, const std::string& where);
 
 }  // namespace gustwb::flow
