@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "gustwb/error.hpp"
+#include "gustwb/vector_kernel.hpp"
 
 #include "flow/flux_jacobian.hpp"
 
@@ -83,12 +84,14 @@ void LuSgs::solve(FlowBlock& b, double cfl, double omega) {
 
 // Face by face and cell by cell in rows along the direction contiguous in memory (as the
 // sweeps), so that the loops run long and vectorise where i is thin.
-void LuSgs::spectralRadiiAndDiagonal(FlowBlock& b, double cfl, double omega) {
+GUSTWB_VECTOR_KERNEL void LuSgs::spectralRadiiAndDiagonal(FlowBlock& b, double cfl, double omega) {
   const double g = gamma_;
   const int a = b.contiguous();
   const std::array<int, 2> t{(a + 1) % 3, (a + 2) % 3};
   // The speed of sound of every cell (halos included), once.
   sound_.resize(b.size());
+  // A fixed grid's zero grid fluxes along a row of faces (the longest: n_a + 1).
+  zeros_.assign(std::size_t(b.cells[a] + 1), 0.0);
   {
     const double *rho = b.W.v[0].data(), *p = b.W.v[4].data();
     double* sound = sound_.data();
@@ -119,24 +122,23 @@ void LuSgs::spectralRadiiAndDiagonal(FlowBlock& b, double cfl, double omega) {
         ijk[std::size_t(t[1])] = c;
         const std::size_t f0 = S.index(ijk[0], ijk[1], ijk[2]);
         const long r0 = b.index(long(ijk[0]), long(ijk[1]), long(ijk[2])), l0 = r0 - s;
-        // Without a branch in the loop (a load under a condition keeps it scalar): a version
-        // a grid motion, and the viscous radius added after, as the sum's last term.
-        auto radii = [&](auto moving) {
+        // Without a branch in the loop (a load under a condition keeps it scalar, and a lambda
+        // this function's AVX2 clone calls is compiled for the baseline): a fixed grid's G is a
+        // row of zeros (x - 0 is x, bit for bit), and the viscous radius is added after, as the
+        // sum's last term.
+        const double* G_row = G ? G + f0 : zeros_.data();
+        const double *Sx = S.x.data() + f0, *Sy = S.y.data() + f0, *Sz = S.z.data() + f0;
+        const double* area_row = area + f0;
+        double* lambda_row = lambda + f0;
 #pragma GCC ivdep
-          for (long i = 0; i < n; ++i) {
-            const std::size_t f = f0 + std::size_t(i);
-            const long l_ = l0 + i, r_ = r0 + i;
-            const double uf = 0.5 * (u[l_] + u[r_]), vf = 0.5 * (v[l_] + v[r_]),
-                         wf = 0.5 * (w[l_] + w[r_]);
-            const double af = 0.5 * (sound[l_] + sound[r_]);
-            const double Gf = moving ? G[f] : 0.0;
-            lambda[f] = std::abs(uf * S.x[f] + vf * S.y[f] + wf * S.z[f] - Gf) + af * area[f];
-          }
-        };
-        if (G)
-          radii(std::true_type{});
-        else
-          radii(std::false_type{});
+        for (long i = 0; i < n; ++i) {
+          const long l_ = l0 + i, r_ = r0 + i;
+          const double uf = 0.5 * (u[l_] + u[r_]), vf = 0.5 * (v[l_] + v[r_]),
+                       wf = 0.5 * (w[l_] + w[r_]);
+          const double af = 0.5 * (sound[l_] + sound[r_]);
+          lambda_row[i] =
+              std::abs(uf * Sx[i] + vf * Sy[i] + wf * Sz[i] - G_row[i]) + af * area_row[i];
+        }
         if (viscous)
           for (long i = 0; i < n; ++i) lambda[f0 + std::size_t(i)] += viscous[f0 + std::size_t(i)];
       }
@@ -179,8 +181,9 @@ LuSgs::Block LuSgs::coupling(const FlowBlock& b, long m_j, int d, std::size_t f,
 // addNeighbour's: T_i = 1/2 ((lambda + G) dQ_j - A_j dQ_j . S_ij). They are final before the
 // line is swept (they lie in the line or plane before it), so one loop without a recurrence
 // computes them all, and the compiler vectorises it.
-void LuSgs::neighbourTerms(const FlowBlock& b, long m_j0, int d, std::size_t f0, double sign,
-                           long n, double* const T[5]) const {
+GUSTWB_VECTOR_KERNEL void LuSgs::neighbourTerms(const FlowBlock& b, long m_j0, int d,
+                                                std::size_t f0, double sign, long n,
+                                                double* const T[5]) const {
   const double *rho = b.W.v[0].data() + m_j0, *u = b.W.v[1].data() + m_j0,
                *v = b.W.v[2].data() + m_j0, *w = b.W.v[3].data() + m_j0,
                *p = b.W.v[4].data() + m_j0, *E = b.Q.v[4].data() + m_j0;
@@ -190,29 +193,26 @@ void LuSgs::neighbourTerms(const FlowBlock& b, long m_j0, int d, std::size_t f0,
   const mesh::FaceVectors& S = b.metrics.faces[d];
   const double *sx = S.x.data() + f0, *sy = S.y.data() + f0, *sz = S.z.data() + f0;
   const double* lambda = lambda_[d].data() + f0;
-  const double* G = b.grid_flux[d].empty() ? nullptr : b.grid_flux[d].data() + f0;
+  // On a fixed grid G is a row of zeros: lam + (+-0) is lam, bit for bit, and one loop without
+  // a branch (or a lambda, which this function's AVX2 clone would call compiled for the
+  // baseline) vectorises.
+  const double* G = b.grid_flux[d].empty() ? zeros_.data() : b.grid_flux[d].data() + f0;
   double *T0 = T[0], *T1 = T[1], *T2 = T[2], *T3 = T[3], *T4 = T[4];
   const double g = gamma_;
-  auto terms = [&](auto moving) {
 #pragma GCC ivdep
-    for (long i = 0; i < n; ++i) {
-      const JacobianState state{rho[i], u[i], v[i], w[i], p[i], E[i]};
-      const double dq[5] = {dq0[i], dq1[i], dq2[i], dq3[i], dq4[i]};
-      double dF[5];
-      fluxJacobianTimes(state, sign * sx[i], sign * sy[i], sign * sz[i], g, dq, dF);
-      const double Gi = moving ? sign * G[i] : 0.0;
-      const double lam = lambda[i];
-      T0[i] = 0.5 * ((lam + Gi) * dq[0] - dF[0]);
-      T1[i] = 0.5 * ((lam + Gi) * dq[1] - dF[1]);
-      T2[i] = 0.5 * ((lam + Gi) * dq[2] - dF[2]);
-      T3[i] = 0.5 * ((lam + Gi) * dq[3] - dF[3]);
-      T4[i] = 0.5 * ((lam + Gi) * dq[4] - dF[4]);
-    }
-  };
-  if (G)
-    terms(std::true_type{});
-  else
-    terms(std::false_type{});
+  for (long i = 0; i < n; ++i) {
+    const JacobianState state{rho[i], u[i], v[i], w[i], p[i], E[i]};
+    const double dq[5] = {dq0[i], dq1[i], dq2[i], dq3[i], dq4[i]};
+    double dF[5];
+    fluxJacobianTimes(state, sign * sx[i], sign * sy[i], sign * sz[i], g, dq, dF);
+    const double Gi = sign * G[i];
+    const double lam = lambda[i];
+    T0[i] = 0.5 * ((lam + Gi) * dq[0] - dF[0]);
+    T1[i] = 0.5 * ((lam + Gi) * dq[1] - dF[1]);
+    T2[i] = 0.5 * ((lam + Gi) * dq[2] - dF[2]);
+    T3[i] = 0.5 * ((lam + Gi) * dq[3] - dF[3]);
+    T4[i] = 0.5 * ((lam + Gi) * dq[4] - dF[4]);
+  }
 }
 
 // Line by line along the direction contiguous in memory, a (i, or j in a 2D block thin in i):
