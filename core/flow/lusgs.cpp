@@ -218,8 +218,9 @@ GUSTWB_VECTOR_KERNEL void LuSgs::neighbourTerms(const FlowBlock& b, long m_j0, i
 // Line by line along the direction contiguous in memory, a (i, or j in a 2D block thin in i):
 // the same cells in the same order as a loop over k, j, i. Only the neighbour along a is on the
 // sweep's recurrence; the neighbours across the line are final before it and are computed for
-// the whole line first (neighbourTerms), then added cell by cell in the order of the directions,
-// so that dQ is bitwise what the cell-by-cell sweep gives.
+// the whole line first (neighbourTerms), then added cell by cell in the order of the directions
+// across, before the neighbour along the line, whose term alone waits for the cell before: the
+// recurrence's chain from one cell's dQ to the next is that term, an addition and a product.
 void LuSgs::sweepPoints(FlowBlock& b) {
   const int a = b.contiguous();
   // The directions with fluxes (a first: it is the first that is not thin), and each one's
@@ -268,10 +269,12 @@ void LuSgs::sweepPoints(FlowBlock& b) {
       const long m = L.m0 + i;
       double rhs[5];
       for (int v = 0; v < 5; ++v) rhs[v] = -b.R.v[v][m];
-      if (i > 0) addNeighbour(b, rhs, m - 1, a, L.face0[0] + std::size_t(i), -1.0);
       for (int k = 1; k < n_dirs; ++k)
         if (L.lower[k])
           for (int v = 0; v < 5; ++v) rhs[v] += across_[std::size_t(k - 1)][v][std::size_t(i)];
+      // The neighbour along the line last: its term is the one on the recurrence from cell to
+      // cell, and the sums before it are off that chain.
+      if (i > 0) addNeighbour(b, rhs, m - 1, a, L.face0[0] + std::size_t(i), -1.0);
       const double inv = 1.0 / b.diagonal[std::size_t(m)];
       for (int v = 0; v < 5; ++v) b.dQ.v[v][m] = rhs[v] * inv;
     }
@@ -288,10 +291,10 @@ void LuSgs::sweepPoints(FlowBlock& b) {
         for (long i = n - 1; i >= 0; --i) {
           const long m = L.m0 + i;
           double rhs[5] = {0, 0, 0, 0, 0};
-          if (i < n - 1) addNeighbour(b, rhs, m + 1, a, L.face0[0] + std::size_t(i) + 1, 1.0);
           for (int k = 1; k < n_dirs; ++k)
             if (L.upper[k])
               for (int v = 0; v < 5; ++v) rhs[v] += across_[std::size_t(k - 1)][v][std::size_t(i)];
+          if (i < n - 1) addNeighbour(b, rhs, m + 1, a, L.face0[0] + std::size_t(i) + 1, 1.0);
           const double inv = 1.0 / b.diagonal[std::size_t(m)];
           for (int v = 0; v < 5; ++v) b.dQ.v[v][m] += rhs[v] * inv;
         }
