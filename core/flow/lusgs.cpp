@@ -27,38 +27,66 @@ void conservedFromPrimitive(FlowBlock& b, double gamma) {
 
 namespace {
 
-// W from Q on the interior cells, line by line; with `update`, Q += dQ first, cell by cell in
-// the same pass (the halos' Q, which the boundaries' W replaces, is left as it is).
+// Q += dQ along a line of n cells (one vectorised loop a variable).
+GUSTWB_VECTOR_KERNEL void addLine(double* const q[5], const double* const dq[5], long n) {
+  for (int v = 0; v < kVars; ++v) {
+    double* q_v = q[v];
+    const double* dq_v = dq[v];
+    for (long i = 0; i < n; ++i) q_v[i] += dq_v[i];
+  }
+}
+
+// W from Q along a line of n cells, in one vectorised loop; false if a cell's density or
+// pressure is not positive (or not a number).
+GUSTWB_VECTOR_KERNEL bool primitiveLine(const double* const Q[5], double* const W[5], long n,
+                                        double gamma) {
+  const double *Q0 = Q[0], *Q1 = Q[1], *Q2 = Q[2], *Q3 = Q[3], *Q4 = Q[4];
+  double *W0 = W[0], *W1 = W[1], *W2 = W[2], *W3 = W[3], *W4 = W[4];
+  int bad = 0;
+#pragma GCC ivdep
+  for (long i = 0; i < n; ++i) {
+    const double rho = Q0[i];
+    const double u = Q1[i] / rho, v = Q2[i] / rho, w = Q3[i] / rho;
+    const double p = (gamma - 1.0) * (Q4[i] - 0.5 * rho * (u * u + v * v + w * w));
+    bad |= !(rho > 0.0 && p > 0.0);
+    W0[i] = rho;
+    W1[i] = u;
+    W2[i] = v;
+    W3[i] = w;
+    W4[i] = p;
+  }
+  return bad == 0;
+}
+
+// W from Q on the interior cells, line by line; with `update`, Q += dQ first, in the same pass
+// over the line (the halos' Q, which the boundaries' W replaces, is left as it is). A cell that
+// is not a flow stops it with gustwb::Error naming the block and the line's first such cell.
 template <bool update>
 void primitiveOfInterior(FlowBlock& b, double gamma) {
   const int a = b.contiguous();
   const long n = b.cells[a];
   forEachLine(b, [&](const std::array<long, 3>& ijk) {
     const long m0 = b.index(ijk[0], ijk[1], ijk[2]);
-    if constexpr (update)
-      for (int v = 0; v < kVars; ++v) {
-        double* q = b.Q.v[v].data() + m0;
-        const double* dq = b.dQ.v[v].data() + m0;
-        for (long i = 0; i < n; ++i) q[i] += dq[i];
-      }
+    double* const Q[5] = {b.Q.v[0].data() + m0, b.Q.v[1].data() + m0, b.Q.v[2].data() + m0,
+                          b.Q.v[3].data() + m0, b.Q.v[4].data() + m0};
+    double* const W[5] = {b.W.v[0].data() + m0, b.W.v[1].data() + m0, b.W.v[2].data() + m0,
+                          b.W.v[3].data() + m0, b.W.v[4].data() + m0};
+    if constexpr (update) {
+      const double* const dQ[5] = {b.dQ.v[0].data() + m0, b.dQ.v[1].data() + m0,
+                                   b.dQ.v[2].data() + m0, b.dQ.v[3].data() + m0,
+                                   b.dQ.v[4].data() + m0};
+      addLine(Q, dQ, n);
+    }
+    if (primitiveLine(Q, W, n, gamma)) return;
     for (long i = 0; i < n; ++i) {
-      const long m = m0 + i;
-      const double rho = b.Q.v[0][m];
-      const double u = b.Q.v[1][m] / rho, v = b.Q.v[2][m] / rho, w = b.Q.v[3][m] / rho;
-      const double p = (gamma - 1.0) * (b.Q.v[4][m] - 0.5 * rho * (u * u + v * v + w * w));
-      if (!(rho > 0.0 && p > 0.0)) {
-        std::array<long, 3> at = ijk;
-        at[std::size_t(a)] = i;
-        throw Error(
-            fmt::format("flow solver: block '{}' cell ({}, {}, {}) has density {:.4g} "
-                        "and pressure {:.4g}: the solution has diverged there",
-                        b.name, at[0] + 1, at[1] + 1, at[2] + 1, rho, p));
-      }
-      b.W.v[0][m] = rho;
-      b.W.v[1][m] = u;
-      b.W.v[2][m] = v;
-      b.W.v[3][m] = w;
-      b.W.v[4][m] = p;
+      const double rho = W[0][i], p = W[4][i];
+      if (rho > 0.0 && p > 0.0) continue;
+      std::array<long, 3> at = ijk;
+      at[std::size_t(a)] = i;
+      throw Error(
+          fmt::format("flow solver: block '{}' cell ({}, {}, {}) has density {:.4g} "
+                      "and pressure {:.4g}: the solution has diverged there",
+                      b.name, at[0] + 1, at[1] + 1, at[2] + 1, rho, p));
     }
   });
 }
