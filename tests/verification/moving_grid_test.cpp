@@ -156,6 +156,15 @@ TEST(MovingGrid, SweptVolumesCloseEveryCellOfARandomlyDeformed3DBlock) {
   const auto& kfaces = va.faces[2];
   const std::size_t f = kfaces.index(2, 2, 1);
   EXPECT_NEAR(up[2][f], 0.01 * kfaces.z[f], 1e-15);
+  // A skipped direction (a 2D block's thin one) gets zeros; the others are as without the skip.
+  const auto skipped = mesh::sweptVolumes(a, b, {false, true, false});
+  ASSERT_EQ(skipped[1].size(), swept[1].size());
+  for (double v : skipped[1]) EXPECT_EQ(v, 0.0);
+  bool nonzero = false;
+  for (double v : swept[1]) nonzero |= v != 0.0;
+  EXPECT_TRUE(nonzero);  // so that the zeros above are the skip's
+  EXPECT_EQ(skipped[0], swept[0]);
+  EXPECT_EQ(skipped[2], swept[2]);
 }
 
 TEST(MovingGrid, AUniformGustOverTheWholeFieldLeavesAUniformFlowUniform) {
