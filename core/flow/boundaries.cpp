@@ -330,13 +330,12 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
           const auto first = faceCell(b, fb.face, a, c, 1);
           const long m_1 = b.index(first[0], first[1], first[2]);
           // The face's outward area vector S, unit normal n and normal speed v_f = +-G / |S|.
+          const auto at = faceIndex(b, fb.face, a, c);
           Eigen::Vector3d S, n;
           double v_f = 0.0;
-          std::size_t f = 0;
           if (kind == BoundaryKind::SlipWall || kind == BoundaryKind::Symmetry ||
               kind == BoundaryKind::FarField) {
-            const auto at = faceIndex(b, fb.face, a, c);
-            f = faces.index(at[0], at[1], at[2]);
+            const std::size_t f = faces.index(at[0], at[1], at[2]);
             S = Eigen::Vector3d(faces.x[f], faces.y[f], faces.z[f]);
             if (lower) S = -S;
             n = S.normalized();
@@ -367,7 +366,6 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
           if (no_slip) {
             wall = v_f * n;
             if (!b.point_velocity.x.empty()) {
-              const auto at = faceIndex(b, fb.face, a, c);
               const Eigen::Vector3d v = mesh::faceCentre(b.point_velocity, d, at[0], at[1], at[2]);
               wall += v - v.dot(n) * n;
             }

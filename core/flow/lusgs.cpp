@@ -1,7 +1,6 @@
 #include "flow/lusgs.hpp"
 
 #include <cmath>
-#include <type_traits>
 
 #include <fmt/format.h>
 
@@ -118,8 +117,9 @@ GUSTWB_VECTOR_KERNEL void LuSgs::spectralRadiiAndDiagonal(FlowBlock& b, double c
   const std::array<int, 2> t{(a + 1) % 3, (a + 2) % 3};
   // The speed of sound of every cell (halos included), once.
   sound_.resize(b.size());
-  // A fixed grid's zero grid fluxes along a row of faces (the longest: n_a + 1).
-  zeros_.assign(std::size_t(b.cells[a] + 1), 0.0);
+  // A fixed grid's zero grid fluxes along a row of faces (the longest: n_a + 1); never written,
+  // so only grown.
+  if (zeros_.size() < std::size_t(b.cells[a] + 1)) zeros_.assign(std::size_t(b.cells[a] + 1), 0.0);
   {
     const double *rho = b.W.v[0].data(), *p = b.W.v[4].data();
     double* sound = sound_.data();

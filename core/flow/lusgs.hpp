@@ -68,7 +68,7 @@ class LuSgs {
   // The point sweeps' terms of the neighbours across the line being swept, per direction
   // after the contiguous one, per variable, per cell of the line.
   std::array<std::array<std::vector<double>, 5>, 2> across_;
-  std::vector<double> zeros_;  // a row of zero grid fluxes (a fixed grid), n_a + 1 long
+  std::vector<double> zeros_;  // a row of zero grid fluxes (a fixed grid), at least n_a + 1
   // The line sweeps' block LU factors, one set per interior cell (in line order), from the
   // forward sweep for the backward one: (D + T) = lower-triangular blocks (K to the previous cell,
   // pivot) times unit upper ones (pivot^-1 K to the next cell). A pivot is held as its own L U

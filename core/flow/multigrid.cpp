@@ -261,9 +261,9 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
     // The coarse correction Q_H - I Q_h of every coarse cell, once (not once a child and
     // corner), in the place of I Q_h, and each corner's weight, the product over the coarsened
     // directions in their order.
-    Field& dQ_H = iq;
     for (int v = 0; v < kVars; ++v)
-      for (std::size_t m = 0; m < c.size(); ++m) dQ_H.v[v][m] = c.Q.v[v][m] - iq.v[v][m];
+      for (std::size_t m = 0; m < c.size(); ++m) iq.v[v][m] = c.Q.v[v][m] - iq.v[v][m];
+    const Field& dQ_H = iq;
     const int corners = 1 << n_coarsened;
     std::array<double, 8> weight{};
     for (int corner = 0; corner < corners; ++corner) {
