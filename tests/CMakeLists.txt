@@ -349,8 +349,10 @@ add_test(NAME coupled.wing_gust_3d.station
                  552 2209)
 set_tests_properties(coupled.wing_gust_3d.station PROPERTIES DEPENDS coupled.wing_gust_3d)
 # Its flexible twin (issue 16): the wing a clamped plate, the grid deformed by four plate modes
-# every subiteration; the first bending responds to the gust: q2 = 6.49e-5 at step 10 when
-# written, held to a factor of two either way (a lost, doubled or sign-flipped coupling fails).
+# every subiteration; the first bending responds to the gust: q2 = 3.234e-5 at step 10 (6.49e-5
+# before the plate's modes had both wings' generalized mass, 2 kg m^2, against the whole
+# aircraft's forces: half of it, as the forced response of twice the mass is), held to a factor
+# of two either way (a lost, doubled or sign-flipped coupling fails).
 add_test(NAME coupled.wing_gust_3d_flexible
          COMMAND gustwb run ${CMAKE_CURRENT_SOURCE_DIR}/coupled/wing_gust_3d_flexible.yaml
                  --output ${CMAKE_CURRENT_BINARY_DIR}/runs/wing_gust_3d_flexible --force)
@@ -360,7 +362,7 @@ set_tests_properties(coupled.wing_gust_3d_flexible PROPERTIES
 add_test(NAME coupled.wing_gust_3d_flexible.q2
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/wing_gust_3d_flexible/history.csv "q2 [-]"
-                 3.2e-5 1.3e-4)
+                 1.6e-5 6.5e-5)
 set_tests_properties(coupled.wing_gust_3d_flexible.q2 PROPERTIES
   DEPENDS coupled.wing_gust_3d_flexible)
 # Sweeps (issues 16 and 19): the shipped gust-gradient sweep writes a row a case and its plot;

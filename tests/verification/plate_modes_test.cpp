@@ -309,7 +309,8 @@ TEST(PlatePlugin, SectionLawsGiveLeissasFrequencies) {
     const double scale = std::sqrt(c.D / c.m) / (a * a);
     EXPECT_NEAR(modes[0].omega / (3.492 * scale), 1.0, 0.01) << c.keys;
     EXPECT_NEAR(modes[1].omega / (8.525 * scale), 1.0, 0.01) << c.keys;
-    EXPECT_EQ(modes[0].generalized_mass, 1.0);
+    // Mass-normalised over the plate; the mode moves the plate and its mirror image, two wings.
+    EXPECT_EQ(modes[0].generalized_mass, 2.0);
     EXPECT_EQ(modes[0].zeta, 0.01);
   }
 }

@@ -4,7 +4,14 @@
 // natural modes by DKT finite elements (plate_modes.hpp), behind the rigid plunge and pitch of
 // the aircraft. The plate lies in the body frame's x-y plane (metres); a shape is w [m per unit
 // q] with the rotations (dw/dy, -dw/dx, 0) [rad per unit q]; q is dimensionless and the shapes
-// are mass-normalised (M_i = 1 kg m^2).
+// are mass-normalised over the plate (1 kg m^2).
+//
+// The plate is one wing; a point at y < 0 takes its mirror image's shape (below), so each mode
+// is a symmetric mode of the whole aircraft, both wings moving, and its generalized mass is
+// both wings': M_i = 2 kg m^2. That is the mass the forces are made against: the flow's
+// generalized forces are the whole aircraft's (a half model's are doubled, cfd_model.cpp), as are
+// the rigid modes' mass and inertia. (With M_i = 1 a wall-mounted wing fluttered at 1/sqrt(2) of
+// its speed.)
 //
 // Sections: `law: solid` (a plate of depth h: D = Q h^3 / 12, m = f rho h, rotary inertia
 // f rho h^3 / 12) or `law: two_skin` (two skins of thickness t_s at +-h/2: D = Q t_s h^2 / 2,
@@ -213,7 +220,8 @@ class Plate final : public gustwb::StructuralModel {
     std::ostringstream hz;
     for (const double omega : modes_.omega) hz << ' ' << omega / (2.0 * std::numbers::pi);
     context.log->info(
-        "plate: {} triangles, {} nodes, y {} to {} m, mass {:.6g} kg; frequencies [Hz]:{}",
+        "plate: {} triangles, {} nodes, y {} to {} m, mass {:.6g} kg a wing; frequencies "
+        "[Hz]:{}",
         mesh_.triangles.size(), mesh_.nodes.size(), planform_.rootY(), planform_.tipY(),
         modes_.mass, hz.str());
   }
@@ -221,8 +229,8 @@ class Plate final : public gustwb::StructuralModel {
   std::vector<gustwb::Mode> modes() const override {
     std::vector<gustwb::Mode> out = rigid_.modes();
     for (std::size_t m = 0; m < modes_.omega.size(); ++m)
-      out.push_back({"plate_" + std::to_string(m + 1), gustwb::ModeKind::Elastic, 1.0, "kg m^2",
-                     "-", modes_.omega[m], zeta_});
+      out.push_back({"plate_" + std::to_string(m + 1), gustwb::ModeKind::Elastic, kWingsPerAircraft,
+                     "kg m^2", "-", modes_.omega[m], zeta_});
     return out;
   }
 
@@ -364,6 +372,8 @@ class Plate final : public gustwb::StructuralModel {
   }
 
   static constexpr int kSplineNodes = 1500;
+  // The plate and its mirror image: a mode's generalized mass is both wings' (see the top).
+  static constexpr double kWingsPerAircraft = 2.0;
   gustwb::structure::RigidFreedoms rigid_;
   plate::Planform planform_;
   plate::PlateMesh mesh_;
