@@ -34,12 +34,28 @@ State at(double altitude_m) {
   return s;
 }
 
+State tunnel(double density, double temperature) {
+  State s{};
+  s.temperature = temperature;
+  s.density = density;
+  s.pressure = density * kGasConstant * temperature;
+  s.speed_of_sound = std::sqrt(kGamma * kGasConstant * temperature);
+  s.viscosity = sutherlandViscosity(temperature);
+  return s;
+}
+
 ReferenceCondition flightCondition(double mach, double altitude_m, double alpha_rad, double chord_m,
                                    double area_m2, const Eigen::Vector3d& moment_point_m) {
-  const State s = at(altitude_m);
+  ReferenceCondition r =
+      flightCondition(mach, at(altitude_m), alpha_rad, chord_m, area_m2, moment_point_m);
+  r.altitude_m = altitude_m;
+  return r;
+}
+
+ReferenceCondition flightCondition(double mach, const State& s, double alpha_rad, double chord_m,
+                                   double area_m2, const Eigen::Vector3d& moment_point_m) {
   ReferenceCondition r;
   r.mach = mach;
-  r.altitude_m = altitude_m;
   r.alpha_rad = alpha_rad;
   r.density = s.density;
   r.temperature = s.temperature;

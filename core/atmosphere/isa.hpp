@@ -33,11 +33,19 @@ struct State {
 // Throws gustwb::Error outside 0 <= h <= 20 km.
 State at(double altitude_m);
 
+// A wind tunnel's static state from its density [kg/m^3] and temperature [K], air as the
+// ISA's (R, gamma, Sutherland's law): p = rho R T, a = sqrt(gamma R T).
+State tunnel(double density, double temperature);
+
 // Sutherland's law: mu = beta_s T^1.5 / (T + S) [Pa s].
 double sutherlandViscosity(double temperature);
 
 // The flight condition from Mach number and altitude, with the reference geometry.
 ReferenceCondition flightCondition(double mach, double altitude_m, double alpha_rad, double chord_m,
+                                   double area_m2, const Eigen::Vector3d& moment_point_m);
+// The same from the free stream's state (altitude_m is left 0 and has_altitude true: the
+// caller sets them).
+ReferenceCondition flightCondition(double mach, const State& air, double alpha_rad, double chord_m,
                                    double area_m2, const Eigen::Vector3d& moment_point_m);
 
 }  // namespace gustwb::isa

@@ -19,10 +19,26 @@ ParamSchema referenceSchema() {
   s.real("mach").unit("-").required().above(0.0).atMost(10.0).doc("Flight Mach number M_inf");
   s.real("altitude_m")
       .unit("m")
-      .required()
+      .optional()
       .atLeast(0.0)
       .atMost(20000.0)
-      .doc("Geopotential altitude; the ISA gives density, temperature and speed of sound");
+      .doc(
+          "Geopotential altitude; the ISA gives density, temperature and speed of sound (or "
+          "density_kg_m3 and temperature_k instead)");
+  s.real("density_kg_m3")
+      .unit("kg/m^3")
+      .optional()
+      .above(0.0)
+      .atMost(100.0)
+      .doc(
+          "A wind tunnel's static density rho_inf, with temperature_k, in place of altitude_m "
+          "(air as the ISA's: R, gamma, Sutherland's law)");
+  s.real("temperature_k")
+      .unit("K")
+      .optional()
+      .above(0.0)
+      .atMost(3000.0)
+      .doc("A wind tunnel's static temperature T_inf, with density_kg_m3");
   s.real("alpha_deg")
       .unit("deg")
       .required()
@@ -585,9 +601,28 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
 
   const ParamSet& r = wf.reference_params;
   const auto& mp = r.realList("moment_point_m");
+  // The free stream's state: the ISA at altitude_m, or a tunnel's density and temperature.
+  const bool tunnel = r.has("density_kg_m3") || r.has("temperature_k");
+  if (tunnel && r.has("altitude_m"))
+    r.fail(r.has("density_kg_m3") ? "density_kg_m3" : "temperature_k",
+           "give either altitude_m (the ISA) or density_kg_m3 and temperature_k (a tunnel's "
+           "static state), not both");
+  if (!tunnel && !r.has("altitude_m"))
+    r.fail("altitude_m",
+           "missing required key: the free stream's state, altitude_m (the ISA) or "
+           "density_kg_m3 and temperature_k (a tunnel's static state)");
+  for (const char* key : {"density_kg_m3", "temperature_k"})
+    if (tunnel && !r.has(key))
+      r.fail(key, std::string("missing required key: a tunnel's static state needs both "
+                              "density_kg_m3 and temperature_k; ") +
+                      key + " is missing");
+  const isa::State air = tunnel ? isa::tunnel(r.real("density_kg_m3"), r.real("temperature_k"))
+                                : isa::at(r.real("altitude_m"));
   wf.reference = isa::flightCondition(
-      r.real("mach"), r.real("altitude_m"), r.real("alpha_deg") * std::numbers::pi / 180.0,
-      r.real("chord_m"), r.real("area_m2"), Eigen::Vector3d(mp[0], mp[1], mp[2]));
+      r.real("mach"), air, r.real("alpha_deg") * std::numbers::pi / 180.0, r.real("chord_m"),
+      r.real("area_m2"), Eigen::Vector3d(mp[0], mp[1], mp[2]));
+  if (!tunnel) wf.reference.altitude_m = r.real("altitude_m");
+  wf.reference.has_altitude = !tunnel;
   wf.threads = int(wf.parallel_params.integer("threads"));
   wf.time.dt = wf.time_params.real("dt");
   wf.time.steps = wf.time_params.integer("steps");

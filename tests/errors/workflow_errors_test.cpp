@@ -58,7 +58,8 @@ INSTANTIATE_TEST_SUITE_P(
                       "grid_key_of_another_generator", "cgns_missing", "output_too_large",
                       "nastran_without_bulk_data", "plate_without_geometry", "compare_with_twice",
                       "strip_supersonic", "sweep_also_bad", "sweep_monitor_bad",
-                      "cp_range_reversed", "parallel_threads_zero"),
+                      "cp_range_reversed", "parallel_threads_zero", "reference_tunnel_and_altitude",
+                      "reference_tunnel_half"),
     [](const auto& info) { return test::gtestName(info.param); });
 
 }  // namespace

@@ -63,5 +63,20 @@ TEST(Isa, FlightConditionOfThePapersTransonicCruise) {
   expectRelative(r.timeScale(), 2.754 / r.velocity, 1e-14);
 }
 
+// A wind tunnel's static state: the AGARD 445.6's flutter point at M 0.960 (Yates: 0.000123
+// slug/ft^3 = 0.06339 kg/m^3 and 1013.8 ft/s = 309.01 m/s, so a = 321.885 m/s and T = 257.82 K).
+TEST(Isa, ATunnelsStateIsThePerfectGasOfItsDensityAndTemperature) {
+  const isa::State s = isa::tunnel(0.06339, 257.82);
+  const double R = 8.31432 / 0.0289644;
+  expectRelative(s.pressure, 0.06339 * R * 257.82, 1e-14);
+  expectRelative(s.speed_of_sound, 321.885, 2e-5);  // 309.01 m/s / 0.960, to 5 digits
+  expectRelative(s.viscosity, isa::sutherlandViscosity(257.82), 1e-15);
+  const ReferenceCondition r =
+      isa::flightCondition(0.96, s, 0.0, 0.558698, 0.706294, Eigen::Vector3d::Zero());
+  expectRelative(r.velocity, 309.01, 2e-5);
+  EXPECT_EQ(r.density, 0.06339);
+  EXPECT_EQ(r.altitude_m, 0.0);  // the caller says whether there is one (has_altitude)
+}
+
 }  // namespace
 }  // namespace gustwb

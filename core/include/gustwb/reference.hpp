@@ -15,16 +15,17 @@
 namespace gustwb {
 
 struct GUSTWB_API ReferenceCondition {
-  double mach = 0.0;                                       // M_inf [-]
-  double altitude_m = 0.0;                                 // geopotential altitude [m]
-  double alpha_rad = 0.0;                                  // cruise angle of attack [rad]
-  double density = 0.0;                                    // rho_inf [kg/m^3]
-  double temperature = 0.0;                                // T_inf [K]
-  double pressure = 0.0;                                   // p_inf [Pa]
-  double speed_of_sound = 0.0;                             // a_inf [m/s]
-  double velocity = 0.0;                                   // V_inf = M a [m/s]
-  double dynamic_viscosity = 0.0;                          // mu_inf, Sutherland [Pa s]
-  double gamma = 1.4;                                      // ratio of specific heats [-]
+  double mach = 0.0;               // M_inf [-]
+  double altitude_m = 0.0;         // geopotential altitude [m]
+  bool has_altitude = true;        // false for a tunnel's density and temperature (altitude_m is 0)
+  double alpha_rad = 0.0;          // cruise angle of attack [rad]
+  double density = 0.0;            // rho_inf [kg/m^3]
+  double temperature = 0.0;        // T_inf [K]
+  double pressure = 0.0;           // p_inf [Pa]
+  double speed_of_sound = 0.0;     // a_inf [m/s]
+  double velocity = 0.0;           // V_inf = M a [m/s]
+  double dynamic_viscosity = 0.0;  // mu_inf, Sutherland [Pa s]
+  double gamma = 1.4;              // ratio of specific heats [-]
   double gas_constant = 287.053072;                        // R [J/(kg K)]
   double chord = 1.0;                                      // mean aerodynamic chord c [m]
   double area = 1.0;                                       // reference area S [m^2]

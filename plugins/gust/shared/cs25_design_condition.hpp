@@ -64,6 +64,10 @@ inline DesignCondition designCondition(const ParamSet& p, const ReferenceConditi
   const double mtow = p.real("mtow_kg"), z_mo = p.real("z_mo_m");
   for (const char* key : {"mlw_kg", "mzfw_kg"})
     if (p.real(key) > mtow) p.fail(key, "must not exceed mtow_kg");
+  if (!r.has_altitude)
+    p.fail("z_mo_m",
+           "the design condition needs the case's flight altitude, and its reference gives a "
+           "tunnel's density and temperature: give reference.altitude_m");
   if (r.altitude_m > z_mo)
     p.fail("z_mo_m", "the case flies at " + std::to_string(r.altitude_m) +
                          " m, above Z_mo: outside the envelope the gust is defined for");
