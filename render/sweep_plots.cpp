@@ -43,8 +43,12 @@ std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
   for (const SweepRow& r : sorted)
     if (std::find(combinations.begin(), combinations.end(), r.also) == combinations.end())
       combinations.push_back(r.also);
+  // The damping and frequency against the speed index with sweep.speed_index, else (and the
+  // peaks always) against the swept key.
+  const bool by_speed_index = sweep.speed_index.present;
   const auto plot = [&](const std::string& file, const std::string& y_label, auto value,
                         bool damping_only) {
+    const bool x_index = damping_only && by_speed_index;
     LinePlot p;
     for (std::size_t c = 0; c < combinations.size(); ++c) {
       Series s;  // unnamed without also: no legend, the y axis names it
@@ -52,15 +56,16 @@ std::vector<std::filesystem::path> writeSweepPlots(const SweepSettings& sweep,
       for (std::size_t d = 0; d < sweep.also.size() && d < combinations[c].size(); ++d)
         s.name += (d ? ", " : "") + sweep.also[d].key + " = " + combinations[c][d];
       for (const SweepRow& r : sorted)
-        if (r.also == combinations[c] && (!damping_only || r.has_damping)) {
-          s.x.push_back(r.value);
+        if (r.also == combinations[c] && (!damping_only || r.has_damping) &&
+            (!x_index || r.has_speed_index)) {
+          s.x.push_back(x_index ? r.speed_index : r.value);
           s.y.push_back(value(r));
         }
       if (!s.x.empty()) p.series.push_back(std::move(s));
     }
     if (p.series.empty()) return;
     p.title = case_name + ": sweep of " + sweep.key;
-    p.x_label = sweep.key;
+    p.x_label = x_index ? "speed index V / (b_s omega_alpha sqrt(mu)) [-]" : sweep.key;
     p.y_label = y_label;
     const auto png = folder / file;
     writeLinePlot(p, png);

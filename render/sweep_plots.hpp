@@ -3,8 +3,8 @@
 // series a combination of sweep.also, and sweep_peak_<column>.png each other monitor's;
 // sweep_critical.png, the critical cases' time histories of the first monitored column (each
 // combination's, and their confirmations); with a damping column,
-// sweep_damping.png and sweep_frequency.png against the key (a flutter sweep: where the
-// damping crosses zero).
+// sweep_damping.png and sweep_frequency.png against the key, or with sweep.speed_index against
+// the flutter speed index (a flutter sweep: where the damping crosses zero).
 #pragma once
 
 #include <filesystem>

@@ -50,14 +50,22 @@ bool rootSays(bool yes) {
 }
 
 // A case's row as rank 0 reads it from its run directory, on every rank.
-SweepRow summarized(const SweepSettings& sweep, double value,
-                    const std::filesystem::path& case_dir) {
+SweepRow summarized(const SweepSettings& sweep, double value, const std::filesystem::path& case_dir,
+                    const ReferenceCondition& reference) {
   SweepRow row;
   row.value = value;
-  if (root()) row = summarizeSweepCase(sweep, value, case_dir);
+  if (root()) row = summarizeSweepCase(sweep, value, case_dir, &reference);
   row.peaks.resize(sweep.monitors.size());
-  std::vector<double> v{row.has_damping ? 1.0 : 0.0, row.frequency_hz, row.reduced_frequency,
-                        row.damping, row.residual};
+  std::vector<double> v{row.has_damping ? 1.0 : 0.0,
+                        row.frequency_hz,
+                        row.reduced_frequency,
+                        row.damping,
+                        row.residual,
+                        row.has_speed_index ? 1.0 : 0.0,
+                        row.speed_index,
+                        row.mass_ratio,
+                        row.omega_alpha};
+  const std::size_t first_peak = v.size();
   for (const SweepRow::Peak& p : row.peaks) v.insert(v.end(), {p.value, p.at, p.time});
   ranks().broadcast(v);
   row.has_damping = v[0] != 0.0;
@@ -65,9 +73,22 @@ SweepRow summarized(const SweepSettings& sweep, double value,
   row.reduced_frequency = v[2];
   row.damping = v[3];
   row.residual = v[4];
+  row.has_speed_index = v[5] != 0.0;
+  row.speed_index = v[6];
+  row.mass_ratio = v[7];
+  row.omega_alpha = v[8];
   for (std::size_t m = 0; m < row.peaks.size(); ++m)
-    row.peaks[m] = {v[5 + 3 * m], v[6 + 3 * m], v[7 + 3 * m]};
+    row.peaks[m] = {v[first_peak + 3 * m], v[first_peak + 1 + 3 * m], v[first_peak + 2 + 3 * m]};
   return row;
+}
+
+// A case's flight condition: the workflow loaded with the case's overrides (its density and
+// speed give the case's speed index).
+ReferenceCondition caseReference(const RunOptions& options, PluginRegistry& registry,
+                                 const std::vector<std::string>& more) {
+  std::vector<std::string> overrides = options.overrides;
+  overrides.insert(overrides.end(), more.begin(), more.end());
+  return loadWorkflow(options.workflow, registry, overrides).reference;
 }
 
 void writeTable(const std::filesystem::path& file, const std::string& text, const char* what) {
@@ -110,7 +131,7 @@ std::size_t casesDone(const std::filesystem::path& table) {
 // confirming model in place of the workflow's aerodynamics, into RUN_DIR/confirm_<n>/;
 // RUN_DIR/confirm.csv (rewritten after each) puts their peaks beside the search's. A resumed sweep
 // takes the rows of confirm.csv as done.
-int confirmCritical(const RunOptions& options, const Workflow& wf,
+int confirmCritical(const RunOptions& options, PluginRegistry& registry, const Workflow& wf,
                     const std::vector<SweepRow>& rows, std::size_t critical,
                     const std::filesystem::path& dir, const std::shared_ptr<spdlog::logger>& log,
                     std::vector<render::SweepHistory>& critical_histories) {
@@ -147,13 +168,13 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
       const int digits = int(std::to_string(total).size());
       const std::string name = fmt::format("confirm_{:0{}d}", k + 1, digits);
       const std::filesystem::path case_dir = dir / name;
+      std::vector<std::string> overrides = {overrideOf(sweep, value),
+                                            "aerodynamics=" + flowYaml(model, "model")};
+      for (std::size_t d = 0; d < sweep.also.size(); ++d)
+        overrides.push_back(sweep.also[d].key + "=" + rows[critical].also[d]);
       if (k >= done) {
         log->info("confirmation {} of {}: {} = {:.9g} with aerodynamics '{}', into {}", k + 1,
                   total, sweep.key, value, model.entry->name, case_dir.string());
-        std::vector<std::string> overrides = {overrideOf(sweep, value),
-                                              "aerodynamics=" + flowYaml(model, "model")};
-        for (std::size_t d = 0; d < sweep.also.size(); ++d)
-          overrides.push_back(sweep.also[d].key + "=" + rows[critical].also[d]);
         if (const int status = runCase(options, overrides, case_dir, k == done && options.resume);
             status != kExitOk) {
           log->error(
@@ -164,7 +185,8 @@ int confirmCritical(const RunOptions& options, const Workflow& wf,
           return status;
         }
       }
-      const SweepRow confirmed = summarized(sweep, value, case_dir);
+      const SweepRow confirmed =
+          summarized(sweep, value, case_dir, caseReference(options, registry, overrides));
       if (sorted[i] == &rows[critical])
         critical_histories.push_back(
             {fmt::format("{} ({})", model.entry->name, name), case_dir / kHistoryFile});
@@ -288,7 +310,7 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
         return status;
       }
     }
-    rows.push_back(summarized(sweep, value, case_dir));
+    rows.push_back(summarized(sweep, value, case_dir, caseReference(options, registry, overrides)));
     rows.back().also = combinations[c];
     rows.back().refined = refined;
     rows.back().case_name = case_dir.filename().string();
@@ -363,13 +385,18 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
     if (mi == 0) critical = top;
   }
   if (!sweep.damping_column.empty()) {
-    if (const auto zero = zeroDampingCrossing(rows))
+    if (const auto zero = zeroDampingCrossing(rows)) {
       log->info(
           "the damping of '{}' crosses zero at {} = {:.6g} (between cases {} and {}), "
           "frequency {:.6g} Hz",
           sweep.damping_column, sweep.key, zero->value, zero->before + 1, zero->before + 2,
           zero->frequency_hz);
-    else
+      if (zero->has_speed_index)
+        log->info(
+            "the flutter point: speed index V/(b_s omega_alpha sqrt(mu)) = {:.4f}, "
+            "omega/omega_alpha = {:.4f}",
+            zero->speed_index, zero->frequency_ratio);
+    } else
       log->info("the damping of '{}' does not go from positive to negative between cases",
                 sweep.damping_column);
   }
@@ -389,7 +416,7 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
   }
   if (!sweep.confirm.empty())
     if (const int status =
-            confirmCritical(options, wf, rows, critical, dir, log, critical_histories);
+            confirmCritical(options, registry, wf, rows, critical, dir, log, critical_histories);
         status != kExitOk)
       return status;
   if (!root()) return kExitOk;

@@ -140,6 +140,36 @@ ParamSchema outputSchema() {
   return s;
 }
 
+ParamSchema speedIndexSchema() {
+  ParamSchema s;
+  s.real("semichord_m")
+      .unit("m")
+      .required()
+      .above(0.0)
+      .doc("b_s, the speed index's reference semichord (the AGARD 445.6's: the root's)");
+  s.integer("torsion_mode")
+      .unit("-")
+      .required()
+      .atLeast(1)
+      .atMost(1000)
+      .doc(
+          "The mode q_i whose circular frequency is omega_alpha (the first torsion), as each "
+          "case's modes.csv gives it");
+  s.real("panel_mass_kg")
+      .unit("kg")
+      .required()
+      .above(0.0)
+      .doc("m, the structure's mass in the mass ratio mu = m / (rho V_a)");
+  s.real("air_volume_m3")
+      .unit("m^3")
+      .required()
+      .above(0.0)
+      .doc(
+          "V_a, the volume of air in the mass ratio (the AGARD 445.6's: the frustum of a cone "
+          "with the root and tip chords as diameters and the semispan as height)");
+  return s;
+}
+
 ParamSchema sweepSchema() {
   ParamSchema s;
   s.string("key").required().doc(
@@ -157,6 +187,20 @@ ParamSchema sweepSchema() {
       .byDefault(0.0)
       .atLeast(0.0)
       .doc("The damping fit's window starts at this time (after the excitation)");
+  s.real("damping_floor")
+      .unit("-")
+      .byDefault(1e-3)
+      .above(0.0)
+      .below(1.0)
+      .doc(
+          "Fitted modes of less than this fraction of the largest one's amplitude are the fit's "
+          "noise and never the least damped mode (a wing's several coupled modes: 0.01)");
+  s.section("speed_index", speedIndexSchema())
+      .optional()
+      .doc(
+          "With damping_column: each case's flutter speed index V / (b_s omega_alpha sqrt(mu)), "
+          "mu = m / (rho V_a), in sweep.csv, at the zero-damping crossing (with omega / "
+          "omega_alpha there) and as the x axis of the damping and frequency plots");
   s.integer("refine_cases")
       .unit("-")
       .byDefault(0)
@@ -564,6 +608,16 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
       if (wf.sweep_params.has("damping_column"))
         wf.sweep.damping_column = wf.sweep_params.string("damping_column");
       wf.sweep.damping_from = wf.sweep_params.real("damping_from_chords");
+      wf.sweep.damping_floor = wf.sweep_params.real("damping_floor");
+      if (wf.sweep_params.has("speed_index")) {
+        const ParamSet& v = wf.sweep_params.section("speed_index");
+        if (wf.sweep.damping_column.empty())
+          diagnostics.error(wf.sweep_params.where("speed_index"), "sweep.speed_index",
+                            "the speed index is reported with the damping of each case: give "
+                            "damping_column too");
+        wf.sweep.speed_index = {true, v.real("semichord_m"), v.integer("torsion_mode"),
+                                v.real("panel_mass_kg"), v.real("air_volume_m3")};
+      }
       wf.sweep.refine_cases = wf.sweep_params.integer("refine_cases");
       if (wf.sweep.refine_cases > 0)
         for (std::size_t k = 1; k < wf.sweep.values.size(); ++k)

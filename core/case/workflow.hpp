@@ -61,6 +61,9 @@ struct SweepSettings {
   std::vector<std::string> monitors;
   std::string damping_column;  // empty: none
   double damping_from = 0.0;   // [c/V]: the window of the damping fit starts here
+  // Fitted modes of less than this fraction of the largest amplitude are the fit's noise, not
+  // candidates for the least damped mode.
+  double damping_floor = 1e-3;
   long long refine_cases = 0;  // golden-section cases after the scan, about its largest peak
   // The confirmation stage: the critical case and confirm_neighbours values either side of it
   // run again with each of these aerodynamic models (sweep.confirm_with) in place of the
@@ -75,6 +78,17 @@ struct SweepSettings {
     std::vector<std::string> values;
   };
   std::vector<Dimension> also;
+  // The flutter speed index V / (b_s omega_alpha sqrt(mu)) of each case (sweep.speed_index), with
+  // the mass ratio mu = m / (rho V_a): the dimensionless speed of a flutter boundary (the AGARD
+  // 445.6's, Yates), beside the swept key in sweep.csv, the crossing and the plots.
+  struct SpeedIndex {
+    bool present = false;
+    double semichord_m = 0.0;    // b_s [m]
+    long long torsion_mode = 0;  // the q_i (1-based) whose omega is omega_alpha
+    double panel_mass_kg = 0.0;  // m [kg]
+    double air_volume_m3 = 0.0;  // V_a [m^3]
+  };
+  SpeedIndex speed_index;
   // The combinations of also's values, in run order (one, empty, without also).
   std::vector<std::vector<std::string>> combinations() const;
 };
@@ -102,6 +116,7 @@ ParamSchema referenceSchema();
 ParamSchema timeSchema();
 ParamSchema outputSchema();
 ParamSchema sweepSchema();
+ParamSchema speedIndexSchema();  // sweep.speed_index
 ParamSchema parallelSchema();
 
 // Loads the plugins the workflow can see (its plugins.paths, then the default search path)

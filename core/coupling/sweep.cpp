@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
 #include "dynamics/history_damping.hpp"
+#include "gustwb/error.hpp"
 #include "io/history_table.hpp"
 #include "io/run_directory.hpp"
 
@@ -17,8 +20,44 @@ std::string sweepCaseName(std::size_t k, std::size_t n) {
   return fmt::format("case_{:0{}d}", k + 1, digits);
 }
 
+double modeOmega(const std::filesystem::path& modes_csv, long long q) {
+  std::ifstream in(modes_csv);
+  if (!in) throw Error(modes_csv.string() + ": cannot read the modes (the case wrote none?)");
+  const auto fields = [](const std::string& line) {
+    std::vector<std::string> out;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) out.push_back(f);
+    return out;
+  };
+  std::string line;
+  std::getline(in, line);
+  const auto header = fields(line);
+  const auto column = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end())
+      throw Error(modes_csv.string() + ":1: expected a column '" + name + "', found " + line);
+    return std::size_t(it - header.begin());
+  };
+  const std::size_t iq = column("q"), iomega = column("omega_rad_s");
+  for (int n = 2; std::getline(in, line); ++n) {
+    const auto f = fields(line);
+    if (f.size() <= std::max(iq, iomega)) continue;
+    if (f[iq] == std::to_string(q)) {
+      try {
+        return std::stod(f[iomega]);
+      } catch (const std::exception&) {
+        throw Error(fmt::format("{}:{}: expected a number in omega_rad_s, found '{}'",
+                                modes_csv.string(), n, f[iomega]));
+      }
+    }
+  }
+  throw Error(
+      fmt::format("{}: no mode q = {} (sweep.speed_index.torsion_mode)", modes_csv.string(), q));
+}
+
 SweepRow summarizeSweepCase(const SweepSettings& sweep, double value,
-                            const std::filesystem::path& case_dir) {
+                            const std::filesystem::path& case_dir,
+                            const ReferenceCondition* reference) {
   const io::HistoryTable table = io::HistoryTable::read(case_dir / kHistoryFile);
   const auto t = table.column("t [c/V]");
   SweepRow row;
@@ -37,7 +76,7 @@ SweepRow summarizeSweepCase(const SweepSettings& sweep, double value,
       if (m.frequency > 0.0) largest = std::max(largest, m.amplitude);
     const dynamics::PencilMode* least = nullptr;
     for (const auto& m : d.fit.modes)
-      if (m.frequency > 0.0 && m.amplitude >= 1e-3 * largest &&
+      if (m.frequency > 0.0 && m.amplitude >= sweep.damping_floor * largest &&
           (!least || m.damping < least->damping))
         least = &m;
     if (least) {
@@ -48,6 +87,15 @@ SweepRow summarizeSweepCase(const SweepSettings& sweep, double value,
       row.residual = d.fit.residual;
     }
   }
+  if (sweep.speed_index.present && reference) {
+    // The flutter speed index (Yates): V / (b_s omega_alpha sqrt(mu)), mu = m / (rho V_a).
+    const auto& si = sweep.speed_index;
+    row.has_speed_index = true;
+    row.omega_alpha = modeOmega(case_dir / "modes.csv", si.torsion_mode);
+    row.mass_ratio = si.panel_mass_kg / (reference->density * si.air_volume_m3);
+    row.speed_index =
+        reference->velocity / (si.semichord_m * row.omega_alpha * std::sqrt(row.mass_ratio));
+  }
   return row;
 }
 
@@ -56,8 +104,15 @@ std::optional<DampingCrossing> zeroDampingCrossing(const std::vector<SweepRow>& 
     const SweepRow &a = rows[k], &b = rows[k + 1];
     if (!a.has_damping || !b.has_damping || !(a.damping > 0.0) || !(b.damping <= 0.0)) continue;
     const double s = a.damping / (a.damping - b.damping);
-    return DampingCrossing{a.value + s * (b.value - a.value),
-                           a.frequency_hz + s * (b.frequency_hz - a.frequency_hz), k};
+    DampingCrossing c{a.value + s * (b.value - a.value),
+                      a.frequency_hz + s * (b.frequency_hz - a.frequency_hz)};
+    c.before = k;
+    if (a.has_speed_index && b.has_speed_index) {
+      c.has_speed_index = true;
+      c.speed_index = a.speed_index + s * (b.speed_index - a.speed_index);
+      c.frequency_ratio = a.frequencyRatio() + s * (b.frequencyRatio() - a.frequencyRatio());
+    }
+    return c;
   }
   return std::nullopt;
 }
@@ -70,6 +125,10 @@ std::string sweepTable(const SweepSettings& sweep, const std::vector<SweepRow>& 
   if (!sweep.damping_column.empty())
     out +=
         fmt::format(",frequency of {} [Hz],f c/V,damping ratio,fit residual", sweep.damping_column);
+  if (sweep.speed_index.present)
+    out +=
+        ",speed index V/(b_s omega_alpha sqrt(mu)),mass ratio mu,omega_alpha [rad/s],"
+        "omega/omega_alpha";
   out += ",critical\n";
   // The envelope's critical cases: a monitor's largest peak in each combination of sweep.also.
   std::vector<std::vector<std::string>> critical(rows.size());
@@ -92,6 +151,13 @@ std::string sweepTable(const SweepSettings& sweep, const std::vector<SweepRow>& 
       if (r.has_damping)
         out += fmt::format(",{:.9g},{:.9g},{:.9g},{:.3e}", r.frequency_hz, r.reduced_frequency,
                            r.damping, r.residual);
+      else
+        out += ",,,,";
+    }
+    if (sweep.speed_index.present) {
+      if (r.has_speed_index)
+        out += fmt::format(",{:.9g},{:.9g},{:.9g},{:.9g}", r.speed_index, r.mass_ratio,
+                           r.omega_alpha, r.frequencyRatio());
       else
         out += ",,,,";
     }

@@ -109,6 +109,96 @@ TEST(Sweep, EveryMonitorHasItsPeaksAndItsCriticalCase) {
   EXPECT_THAT(table, ::testing::EndsWith(",\n"));                         // case_3: none
 }
 
+// The flutter speed index V / (b_s omega_alpha sqrt(mu)), mu = m / (rho V_a), of each case from its
+// flight condition and its modes.csv; at the crossing it and omega / omega_alpha are interpolated
+// as the swept key is. Figures: the AGARD 445.6 at M 0.954 (Yates: rho 0.06339 kg/m^3, V 307.36
+// m/s, mu 225.82, b_s 0.2794 m, omega_alpha 239.3 rad/s, speed index 0.3059).
+TEST(Sweep, ReportsTheFlutterSpeedIndexOfEachCaseAndAtTheCrossing) {
+  test::TempDir tmp;
+  SweepSettings sweep;
+  sweep.key = "reference.density_kg_m3";
+  sweep.values = {0.05, 0.06339, 0.08};
+  sweep.monitors = {"dn [g]"};
+  sweep.damping_column = "q2 [-]";
+  sweep.damping_from = 10.0;
+  const double V_a = 0.130352, m = 225.82 * 0.06339 * V_a;  // [m^3], [kg]
+  sweep.speed_index = {true, 0.2794, 2, m, V_a};
+  const double zetas[3] = {0.02, 0.0, -0.02};
+  std::vector<SweepRow> rows;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto dir = tmp.path() / sweepCaseName(k, 3);
+    writeCase(dir, 1.0, zetas[k]);
+    std::ofstream(dir / "modes.csv") << "q,name,kind,frequency_hz,omega_rad_s\n"
+                                     << "1,plate_1,elastic,9.6,60.3\n"
+                                     << "2,plate_2,elastic,38.09,239.3\n";
+    ReferenceCondition r;
+    r.density = sweep.values[k];
+    r.velocity = 307.36;
+    rows.push_back(summarizeSweepCase(sweep, sweep.values[k], dir, &r));
+  }
+  ASSERT_TRUE(rows[1].has_speed_index);
+  EXPECT_NEAR(rows[1].mass_ratio, 225.82, 1e-9);
+  EXPECT_NEAR(rows[1].omega_alpha, 239.3, 1e-12);
+  EXPECT_NEAR(rows[1].speed_index, 0.3059, 5e-4);  // Yates' figure, to its 4 digits' rounding
+  // The index goes as sqrt(rho) at a fixed speed.
+  EXPECT_NEAR(rows[2].speed_index / rows[0].speed_index, std::sqrt(0.08 / 0.05), 1e-12);
+  EXPECT_NEAR(rows[1].frequencyRatio(), 2 * M_PI * 3.0 / 239.3, 1e-6);  // the 3 Hz mode
+  // The damping is a little off zero in case 2 (the fit's), so the crossing is near it.
+  const auto zero = zeroDampingCrossing(rows);
+  ASSERT_TRUE(zero.has_value());
+  ASSERT_TRUE(zero->has_speed_index);
+  const std::size_t a = zero->before;
+  const double s = rows[a].damping / (rows[a].damping - rows[a + 1].damping);
+  EXPECT_NEAR(zero->speed_index,
+              rows[a].speed_index + s * (rows[a + 1].speed_index - rows[a].speed_index), 1e-12);
+  EXPECT_NEAR(zero->speed_index, rows[1].speed_index, 0.05 * rows[1].speed_index);
+  EXPECT_NEAR(zero->frequency_ratio, 2 * M_PI * 3.0 / 239.3, 1e-6);
+  EXPECT_THAT(sweepTable(sweep, rows),
+              ::testing::HasSubstr("fit residual,speed index V/(b_s omega_alpha sqrt(mu)),mass "
+                                   "ratio mu,omega_alpha [rad/s],omega/omega_alpha,critical\n"));
+  // A torsion mode the case's modes.csv does not have is named with the file.
+  sweep.speed_index.torsion_mode = 7;
+  ReferenceCondition r;
+  r.density = 0.05;
+  r.velocity = 300.0;
+  try {
+    summarizeSweepCase(sweep, 0.05, tmp.path() / sweepCaseName(0, 3), &r);
+    FAIL() << "accepted";
+  } catch (const Error& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("modes.csv: no mode q = 7"));
+  }
+}
+
+// damping_floor: a mode of 0.5 % of the largest amplitude, undamped, is the least damped at the
+// default floor (1e-3) and the fit's noise at 0.01, where the 3 Hz mode (zeta 0.03) is reported.
+TEST(Sweep, ModesBelowTheDampingFloorAreNotTheLeastDamped) {
+  test::TempDir tmp;
+  {
+    std::ofstream out(tmp.path() / "history.csv");
+    out.precision(17);
+    out << "step,t [c/V],t [s],q1 [-]\n";
+    const double w = 2 * M_PI * 3.0, w3 = 2 * M_PI * 20.0, zeta = 0.03;
+    for (int k = 0; k <= 3000; ++k) {
+      const double t = 0.1 * k, ts = 0.01 * t;
+      const double q = std::exp(-zeta * w * ts / std::sqrt(1 - zeta * zeta)) * std::cos(w * ts) +
+                       0.005 * std::cos(w3 * ts);
+      out << k << ',' << t << ',' << ts << ',' << q << '\n';
+    }
+  }
+  SweepSettings sweep;
+  sweep.key = "reference.density_kg_m3";
+  sweep.damping_column = "q1 [-]";
+  const SweepRow noisy = summarizeSweepCase(sweep, 1.0, tmp.path());
+  ASSERT_TRUE(noisy.has_damping);
+  EXPECT_NEAR(noisy.frequency_hz, 20.0, 1e-6);
+  EXPECT_NEAR(noisy.damping, 0.0, 1e-6);
+  sweep.damping_floor = 0.01;
+  const SweepRow row = summarizeSweepCase(sweep, 1.0, tmp.path());
+  ASSERT_TRUE(row.has_damping);
+  EXPECT_NEAR(row.frequency_hz, 3.0, 1e-6);
+  EXPECT_NEAR(row.damping, 0.03, 1e-6);
+}
+
 TEST(Sweep, AMissingColumnIsNamedWithItsFile) {
   test::TempDir tmp;
   writeCase(tmp.path(), 1.0, 0.02);
