@@ -139,7 +139,8 @@ set(shipped_workflows
   sst_cs25_sweep
   naca0012_cs25_sweep
   sst_continuous_turbulence
-  sst_plate_modes)
+  sst_plate_modes
+  agard445_flutter_m096)
 foreach(wf IN LISTS shipped_workflows)
   add_test(NAME workflow.check.${wf}
            COMMAND gustwb check ${PROJECT_SOURCE_DIR}/workflows/${wf}.yaml)
@@ -411,6 +412,21 @@ add_test(NAME workflow.files.naca0012_free_plunge_1mcos.ladder
 set_tests_properties(workflow.files.naca0012_free_plunge_1mcos.ladder PROPERTIES
   DEPENDS workflow.run.naca0012_free_plunge_1mcos
   PASS_REGULAR_EXPRESSION "peak dn by model: cfd 1[.]6[6-8][0-9]* g[^\n]*\n[^\n]*quasi_steady 1[.]80?[0-9]* g at t = [0-9.]+ c/V: 1[.]0[6-9][0-9]* of cfd's\n[^\n]*indicial_strip 1[.]59[0-9]* g at t = [0-9.]+ c/V: 0[.]9[4-6][0-9]* of cfd's")
+# The AGARD 445.6 wing's flutter sweep at M 0.96 (issue 16), coarse grid, five densities: the
+# zero-damping crossing's speed index within 10 % of Yates' measured 0.3076 and its omega /
+# omega_alpha within 10 % of 0.3648 (the issue's bound for M <= 0.954; 0.3292 and 0.3747 when
+# written, docs/agard445_flutter.md), the tuned plate's first bending and torsion at the measured
+# 9.60 and 38.10 Hz to 0.01 Hz, the table and the plots against the speed index.
+add_test(NAME workflow.files.agard445_flutter_m096
+         COMMAND ${CMAKE_COMMAND} -E cat
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/agard445_flutter_m096/gustwb.log
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/agard445_flutter_m096/case_1/modes.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/agard445_flutter_m096/sweep.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/agard445_flutter_m096/plots/sweep_damping.png
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/agard445_flutter_m096/plots/sweep_frequency.png)
+set_tests_properties(workflow.files.agard445_flutter_m096 PROPERTIES
+  DEPENDS workflow.run.agard445_flutter_m096
+  PASS_REGULAR_EXPRESSION "the flutter point: speed index V/[(]b_s omega_alpha sqrt[(]mu[)][)] = 0[.](2(7[7-9]|[89][0-9])|3([0-2][0-9]|3[0-8]))[0-9], omega/omega_alpha = 0[.](3[3-9][0-9][0-9]|40[01][0-9])\n.*\n1,plate_1,elastic,9[.](59[5-9]|60[0-4])[0-9]*,[^\n]*\n2,plate_2,elastic,38[.](09|10)[0-9]*,.*speed index V/[(]b_s omega_alpha sqrt[(]mu[)][)],mass ratio mu")
 # Continuous turbulence (issue 19): the shipped workflow writes its statistics with the
 # frequency domain's beside them, the spectra and their plots. Seed 1 of this record lies +3.2 %
 # (dn) from the frequency domain, within one realisation's scatter (the verification test
