@@ -1,9 +1,10 @@
 // gustwb run FILE of a workflow with a sweep section: the case once a value of sweep.key, each
 // into RUN_DIR/case_<n>/ (a whole run directory: its log, history, checkpoints, plots), then
 // RUN_DIR/sweep.csv (rewritten after every case, so that what is done is never lost), the
-// sweep's plots and, with a damping column, where the damping crosses zero. Every case's
-// workflow is checked before the first runs. `--resume RUN_DIR` continues a stopped sweep: the
-// cases in sweep.csv are done, the next one resumes from its checkpoint (or starts), the rest
+// sweep's plots and, with a damping column, where the damping crosses zero (a case that diverges
+// there, beyond a flutter boundary, is fitted from what it wrote and the sweep goes on). Every
+// case's workflow is checked before the first runs. `--resume RUN_DIR` continues a stopped sweep:
+// the cases in sweep.csv are done, the next one resumes from its checkpoint (or starts), the rest
 // run.
 //
 // Under mpirun every rank runs the sweep, and each case over all of them: the cases' collective
@@ -50,11 +51,24 @@ bool rootSays(bool yes) {
 }
 
 // A case's row as rank 0 reads it from its run directory, on every rank.
+// With unfitted (a diverged case's logger): a history too short for the damping fit gives the row
+// without its damping, and a warning, rather than an error.
 SweepRow summarized(const SweepSettings& sweep, double value, const std::filesystem::path& case_dir,
-                    const ReferenceCondition& reference) {
+                    const ReferenceCondition& reference, spdlog::logger* unfitted = nullptr) {
   SweepRow row;
   row.value = value;
-  if (root()) row = summarizeSweepCase(sweep, value, case_dir, &reference);
+  if (root()) {
+    try {
+      row = summarizeSweepCase(sweep, value, case_dir, &reference);
+    } catch (const Error& e) {
+      if (!unfitted || sweep.damping_column.empty()) throw;
+      unfitted->warn("{}: no damping fit of what it wrote ({})", case_dir.string(), e.what());
+      SweepSettings peaks_only = sweep;
+      peaks_only.damping_column.clear();
+      peaks_only.speed_index.present = false;
+      row = summarizeSweepCase(peaks_only, value, case_dir);
+    }
+  }
   row.peaks.resize(sweep.monitors.size());
   std::vector<double> v{row.has_damping ? 1.0 : 0.0,
                         row.frequency_hz,
@@ -297,11 +311,20 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
       overrides.push_back(sweep.also[d].key + "=" + combinations[c][d]);
       also_text += fmt::format(", {} = {}", sweep.also[d].key, combinations[c][d]);
     }
+    bool diverged = false;
     if (k >= done) {
       log->info("sweep case {} of {}: {} = {:.9g}{}, into {}", k + 1, total, sweep.key, value,
                 also_text, case_dir.string());
-      if (const int status = runCase(options, overrides, case_dir, k == done && options.resume);
-          status != kExitOk) {
+      const int status = runCase(options, overrides, case_dir, k == done && options.resume);
+      // A flutter sweep's case beyond the boundary may diverge (the flow, or the grid folding
+      // under the growing motion): its history so far is its answer, fitted like the others'.
+      diverged = status == kExitStopped && !sweep.damping_column.empty();
+      if (diverged)
+        log->warn(
+            "sweep case {} ({} = {:.9g}{}) stopped: its history so far is fitted for the "
+            "damping of '{}', and the sweep goes on",
+            k + 1, sweep.key, value, also_text, sweep.damping_column);
+      if (status != kExitOk && !diverged) {
         log->error(
             "the sweep stopped in case {} ({} = {:.9g}{}, exit {}); cases 1 to {} are in {}; "
             "`gustwb run {} --resume {}` continues it",
@@ -310,7 +333,9 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
         return status;
       }
     }
-    rows.push_back(summarized(sweep, value, case_dir, caseReference(options, registry, overrides)));
+    // A case that diverged (now, or before a resume: k < done) may be too short to fit.
+    rows.push_back(summarized(sweep, value, case_dir, caseReference(options, registry, overrides),
+                              diverged || k < done ? log.get() : nullptr));
     rows.back().also = combinations[c];
     rows.back().refined = refined;
     rows.back().case_name = case_dir.filename().string();

@@ -3,7 +3,8 @@
 // natural frequency, damping ratio, generalized mass and the shape at structural points, carried
 // to any load point by the surface spline of Harder and Desmarais. The elastic shapes are
 // displacements [m per unit q] (q dimensionless); their rotations come from the spline's slope:
-// a plate deflection w gives rotations (dw/dy, -dw/dx, 0).
+// a plate deflection w gives rotations (dw/dy, -dw/dx, 0). The generalized masses are the whole
+// aircraft's, the mass the flow's whole-aircraft generalized forces act on (see plate.cpp).
 //
 //   structure: {plugin: modal, rigid: plunge_pitch, mass_kg: 1950, iyy_kg_m2: 10632,
 //               cg_m: [6.05266, 0, 0], mode_file: sst_modes.txt}
@@ -33,7 +34,9 @@ class Modal final : public gustwb::StructuralModel {
         .required()
         .doc(
             "Elastic modes: a gustwb mode file (frequencies, damping, masses, shapes), or with "
-            "format: nastran the SOL 103 punch file");
+            "format: nastran the SOL 103 punch file. The generalized masses are the whole "
+            "aircraft's, as the flow's generalized forces are (a half model's doubled): the "
+            "symmetric modes of a half-aircraft structure have twice its generalized masses");
     s.choice("format")
         .oneOf({"gustwb", "nastran"})
         .byDefault("gustwb")
