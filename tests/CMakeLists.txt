@@ -412,9 +412,9 @@ add_test(NAME workflow.files.naca0012_free_plunge_1mcos.ladder
 set_tests_properties(workflow.files.naca0012_free_plunge_1mcos.ladder PROPERTIES
   DEPENDS workflow.run.naca0012_free_plunge_1mcos
   PASS_REGULAR_EXPRESSION "peak dn by model: cfd 1[.]6[6-8][0-9]* g[^\n]*\n[^\n]*quasi_steady 1[.]80?[0-9]* g at t = [0-9.]+ c/V: 1[.]0[6-9][0-9]* of cfd's\n[^\n]*indicial_strip 1[.]59[0-9]* g at t = [0-9.]+ c/V: 0[.]9[4-6][0-9]* of cfd's")
-# The AGARD 445.6 wing's flutter sweep at M 0.96 (issue 16), coarse grid, five densities: the
+# The AGARD 445.6 wing's flutter sweep at M 0.96 (issue 16), coarse grid, four densities: the
 # zero-damping crossing's speed index within 10 % of Yates' measured 0.3076 and its omega /
-# omega_alpha within 10 % of 0.3648 (the issue's bound for M <= 0.954; 0.3292 and 0.3747 when
+# omega_alpha within 10 % of 0.3648 (the issue's bound for M <= 0.954; 0.3318 and 0.3793 when
 # written, docs/agard445_flutter.md), the tuned plate's first bending and torsion at the measured
 # 9.60 and 38.10 Hz to 0.01 Hz, the table and the plots against the speed index.
 add_test(NAME workflow.files.agard445_flutter_m096
@@ -427,6 +427,23 @@ add_test(NAME workflow.files.agard445_flutter_m096
 set_tests_properties(workflow.files.agard445_flutter_m096 PROPERTIES
   DEPENDS workflow.run.agard445_flutter_m096
   PASS_REGULAR_EXPRESSION "the flutter point: speed index V/[(]b_s omega_alpha sqrt[(]mu[)][)] = 0[.](2(7[7-9]|[89][0-9])|3([0-2][0-9]|3[0-8]))[0-9], omega/omega_alpha = 0[.](3[3-9][0-9][0-9]|40[01][0-9])\n.*\n1,plate_1,elastic,9[.](59[5-9]|60[0-4])[0-9]*,[^\n]*\n2,plate_2,elastic,38[.](09|10)[0-9]*,.*speed index V/[(]b_s omega_alpha sqrt[(]mu[)][)],mass ratio mu")
+# A flutter sweep's case beyond the boundary diverges (here the grid folds at step 65 under the
+# growing motion, M 0.499 at 1.1 times the measured flutter density): the sweep fits what it
+# wrote (zeta -0.145 at 21.0 Hz when written) and goes on, where a gust sweep stops.
+add_test(NAME workflow.run.agard445_flutter_diverged
+         COMMAND gustwb run ${PROJECT_SOURCE_DIR}/workflows/agard445_flutter_m096.yaml
+                 --set reference.mach=0.499 --set reference.temperature_k=297.23
+                 --set "sweep.values=[0.49]" --set gust.amplitude_m_s=4 --set time.steps=120
+                 --set sweep.damping_from_chords=10 --set output.images=false
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/runs/agard445_flutter_diverged --force)
+set_tests_properties(workflow.run.agard445_flutter_diverged PROPERTIES
+  PASS_REGULAR_EXPRESSION "sweep case 1 [(]reference.density_kg_m3 = 0[.]49[)] stopped: its history so far is fitted.*sweep done: the largest peak")
+add_test(NAME workflow.files.agard445_flutter_diverged
+         COMMAND ${CMAKE_COMMAND} -E cat
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/agard445_flutter_diverged/sweep.csv)
+set_tests_properties(workflow.files.agard445_flutter_diverged PROPERTIES
+  DEPENDS workflow.run.agard445_flutter_diverged
+  PASS_REGULAR_EXPRESSION "\ncase_1,0[.]49,[^,]*,[^,]*,[^,]*,[0-9.]+,[0-9.]+,-0[.][0-9]+,")
 # Continuous turbulence (issue 19): the shipped workflow writes its statistics with the
 # frequency domain's beside them, the spectra and their plots. Seed 1 of this record lies +3.2 %
 # (dn) from the frequency domain, within one realisation's scatter (the verification test

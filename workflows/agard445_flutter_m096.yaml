@@ -1,7 +1,7 @@
 # Flutter of the AGARD 445.6 wing, weakened model 3, at M 0.96 (Yates, AGARD R-765 / NASA
 # TM-100492, tested in air in NASA Langley's Transonic Dynamics Tunnel): a sweep over the tunnel's
 # density at its Mach number and temperature, each case the wing free in its first four plate
-# modes, excited by a small 1-cos gust and fitted (matrix pencil) for its least damped mode; the
+# modes, excited by a 1-cos gust and fitted (matrix pencil) for its least damped mode; the
 # flutter point is where that damping crosses zero, reported as the speed index
 # V / (b_s omega_alpha sqrt(mu)) and omega / omega_alpha.
 #
@@ -12,9 +12,10 @@
 # point in the log. The measured point at M 0.960: speed index 0.3076, omega / omega_alpha 0.3648
 # at rho 0.06339 kg/m^3, V 309.0 m/s, mu 225.82 (Yates' Table; 0.3059 and 0.3807 at M 0.954:
 # --set reference.mach=0.954 --set reference.temperature_k=258.3). docs/agard445_flutter.md has
-# the results, the plate's tuning and the time-step and grid studies.
+# the results, the plate's tuning, the boundary against Mach number and the time-step,
+# subiteration and grid studies. Coarse, as shipped: 0.3318 and 0.3793 (+7.9 %, +4.0 %).
 #
-# Level coarse (30720 cells, five cases of 300 steps: about 2 minutes on one core of this
+# Level coarse (30720 cells, four cases of 300 steps: about 2 minutes on one core of this
 # machine) is the default and what CI runs; --set aerodynamics.grid.level=medium (245760) is the
 # grid study's second level.
 #
@@ -74,10 +75,10 @@ structure:
   damping_ratio: 0.0                 # the flutter boundary of the structure without damping
   chordwise_elements: 24
   spanwise_elements: 36
-gust:                                # the excitation only, 2 m/s (0.37 deg) over 4 chords: the
-                                     # warnings on its resolution do not touch the damping
-  plugin: one_minus_cosine
-  amplitude_m_s: 2.0
+gust:                                # the excitation only, 8 m/s (1.5 deg) over 4 chords: the
+                                     # warnings on its resolution do not touch the damping. The
+  plugin: one_minus_cosine           # response is linear in it (q1 4.03 times 2 m/s's), and a
+  amplitude_m_s: 8.0                 # larger one stands further above the subiterations' floor
   gradient_chords: 4
   start_chords: -0.5
 time:
@@ -86,7 +87,7 @@ time:
   subiterations: 3
 sweep:
   key: reference.density_kg_m3
-  values: [0.055, 0.065, 0.075, 0.085, 0.095]
+  values: [0.05, 0.06, 0.07, 0.08]  # beyond 0.085 the growing motion leaves the linear range
   monitor: "q1 [-]"
   damping_column: "q1 [-]"
   damping_from_chords: 30            # after the gust and the higher modes' transient
