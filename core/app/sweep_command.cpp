@@ -96,10 +96,11 @@ SweepRow summarized(const SweepSettings& sweep, double value, const std::filesys
   return row;
 }
 
-// A case's flight condition: the workflow loaded with the case's overrides (its density and
-// speed give the case's speed index).
+// A case's flight condition, for its speed index: the workflow loaded with the case's overrides
+// (its density and speed). Without sweep.speed_index nothing needs it, and nothing is loaded.
 ReferenceCondition caseReference(const RunOptions& options, PluginRegistry& registry,
-                                 const std::vector<std::string>& more) {
+                                 const SweepSettings& sweep, const std::vector<std::string>& more) {
+  if (!sweep.speed_index.present) return {};
   std::vector<std::string> overrides = options.overrides;
   overrides.insert(overrides.end(), more.begin(), more.end());
   return loadWorkflow(options.workflow, registry, overrides).reference;
@@ -200,7 +201,7 @@ int confirmCritical(const RunOptions& options, PluginRegistry& registry, const W
         }
       }
       const SweepRow confirmed =
-          summarized(sweep, value, case_dir, caseReference(options, registry, overrides));
+          summarized(sweep, value, case_dir, caseReference(options, registry, sweep, overrides));
       if (sorted[i] == &rows[critical])
         critical_histories.push_back(
             {fmt::format("{} ({})", model.entry->name, name), case_dir / kHistoryFile});
@@ -334,7 +335,8 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
       }
     }
     // A case that diverged (now, or before a resume: k < done) may be too short to fit.
-    rows.push_back(summarized(sweep, value, case_dir, caseReference(options, registry, overrides),
+    rows.push_back(summarized(sweep, value, case_dir,
+                              caseReference(options, registry, sweep, overrides),
                               diverged || k < done ? log.get() : nullptr));
     rows.back().also = combinations[c];
     rows.back().refined = refined;

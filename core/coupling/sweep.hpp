@@ -2,10 +2,9 @@
 // history column and, with a damping column, the frequency and damping ratio of its least
 // damped oscillating mode (the matrix pencil of the column after damping_from_chords; modes of
 // less than damping_floor (1e-3) of the largest amplitude are the fit's noise and are passed
-// over); over the
-// cases, where that damping changes sign from stable to unstable (flutter), by linear
-// interpolation between the two cases around it; with sweep.speed_index, each case's flutter
-// speed index V / (b_s omega_alpha sqrt(mu)) and the crossing's.
+// over); over the cases, where that damping changes sign from stable to unstable (flutter), by
+// linear interpolation between the two cases around it; with sweep.speed_index, each case's
+// flutter speed index V / (b_s omega_alpha sqrt(mu)) and the crossing's.
 #pragma once
 
 #include <cstddef>

@@ -10,8 +10,7 @@
 // is a symmetric mode of the whole aircraft, both wings moving, and its generalized mass is
 // both wings': M_i = 2 kg m^2. That is the mass the forces are made against: the flow's
 // generalized forces are the whole aircraft's (a half model's are doubled, cfd_model.cpp), as are
-// the rigid modes' mass and inertia. (With M_i = 1 a wall-mounted wing fluttered at 1/sqrt(2) of
-// its speed.)
+// the rigid modes' mass and inertia.
 //
 // Sections: `law: solid` (a plate of depth h: D = Q h^3 / 12, m = f rho h, rotary inertia
 // f rho h^3 / 12) or `law: two_skin` (two skins of thickness t_s at +-h/2: D = Q t_s h^2 / 2,
