@@ -77,6 +77,7 @@ add_library(gustwb_core SHARED
   dynamics/modal_projection.cpp
   dynamics/matrix_pencil.cpp
   dynamics/history_damping.cpp
+  dynamics/history_peaks.cpp
   dynamics/welch_psd.cpp
   dynamics/frequency_response.cpp
   dynamics/pratt_walker.cpp
@@ -123,7 +124,7 @@ target_include_directories(gustwb_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE
 target_link_libraries(gustwb_core_internal INTERFACE gustwb_core yaml-cpp ${CGNS_LIBRARY})
 target_include_directories(gustwb_core_internal SYSTEM INTERFACE ${CGNS_INCLUDE_DIR})
 
-add_executable(gustwb app/main.cpp app/commands.cpp app/damping_command.cpp
+add_executable(gustwb app/main.cpp app/commands.cpp app/damping_command.cpp app/overlay_command.cpp
                       app/sweep_command.cpp app/peak_memory.cpp)
 # The renderer (render/) is linked by name: that folder is configured after this one.
 target_link_libraries(gustwb PRIVATE gustwb::core_internal gustwb_render CLI11::CLI11)

@@ -98,7 +98,14 @@ std::vector<std::filesystem::path> writeHistoryPlots(const std::vector<HistoryRu
   if (tables.empty()) return written;
   std::filesystem::create_directories(folder);
   const double per_second = convectivePerSecond(tables.front());  // the top axis's scale
-  for (const std::string& column : tables.front().columns()) {
+  // Every column of any history, in the order they first appear: a rigid run overlaid on a
+  // flexible one still shows the flexible one's q_i.
+  std::vector<std::string> columns;
+  for (const auto& table : tables)
+    for (const std::string& column : table.columns())
+      if (std::find(columns.begin(), columns.end(), column) == columns.end())
+        columns.push_back(column);
+  for (const std::string& column : columns) {
     if (column == "step" || column == kTimeConvective || column == kTime || column == "z [c]")
       continue;
     LinePlot plot;

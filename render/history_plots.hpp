@@ -20,7 +20,8 @@ std::vector<HistoryRun> findHistories(const std::filesystem::path& run_dir,
                                       const std::string& main_label);
 
 // Writes plots/<quantity>.png for CL, CD, Cm, dn, z, theta, the gust velocity, every q_i and
-// F_i (a column that is zero throughout in every run is left out, but for the q_i and F_i),
+// F_i, each column of any of the histories (a column that is zero throughout in every run is
+// left out, but for the q_i and F_i),
 // against t [s] with t [c/V] on a second axis at the top; and, where the angle of attack moves
 // (alpha [deg] varies), plots/CL_alpha.png and plots/Cm_alpha.png, each run's loop.
 // Returns the files written.

@@ -44,6 +44,7 @@ add_executable(unit_tests
   unit/matrix_pencil_test.cpp
   unit/sweep_test.cpp
   unit/history_writer_test.cpp
+  unit/history_peaks_test.cpp
   unit/run_directory_test.cpp
   unit/surface_spline_test.cpp
   unit/plot3d_test.cpp
@@ -366,6 +367,36 @@ add_test(NAME coupled.wing_gust_3d_flexible.q2
                  1.6e-5 6.5e-5)
 set_tests_properties(coupled.wing_gust_3d_flexible.q2 PROPERTIES
   DEPENDS coupled.wing_gust_3d_flexible)
+# gustwb overlay: the rigid and the flexible wing in one set of plots and one table of peaks.
+# Both runs' peak dn is at the last step, t = 2 c/V (the gust's front half); the flexible one's
+# q2 plot is drawn though the rigid run, first, has no q2 (the plots take every run's columns).
+add_test(NAME cli.overlay
+         COMMAND gustwb overlay ${CMAKE_CURRENT_BINARY_DIR}/runs/wing_gust_3d
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/wing_gust_3d_flexible --label rigid
+                 --label flexible --title "rigid and flexible"
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/runs/overlay_wing_gust_3d)
+set_tests_properties(cli.overlay PROPERTIES
+  DEPENDS "coupled.wing_gust_3d;coupled.wing_gust_3d_flexible"
+  PASS_REGULAR_EXPRESSION "rigid:  CL [0-9.]+ at 2 c/V[^\n]*dn [[]g[]] 1[.][0-9]+ at 2 c/V[^\n]*root_bending [[]N m[]] [0-9.]+ at 2 c/V[^\n]*\nflexible:  CL [0-9.]+ at 2 c/V.*drew [0-9]+ plots")
+add_test(NAME cli.overlay.files
+         COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/runs/overlay_wing_gust_3d/peaks.csv
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/overlay_wing_gust_3d/plots/q2.png
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/overlay_wing_gust_3d/plots/root_bending.png)
+set_tests_properties(cli.overlay.files PROPERTIES
+  DEPENDS cli.overlay
+  PASS_REGULAR_EXPRESSION "run,column,max,t_max [[]c/V[]],min,t_min [[]c/V[]]\n\"rigid\",\"CL\",.*\"flexible\",\"q2 [[]-[]]\",")
+# Its bad input: a label too few, a folder that is no run.
+add_test(NAME cli.overlay.labels_must_match
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/exit_status.sh 1 $<TARGET_FILE:gustwb> overlay ${CMAKE_CURRENT_BINARY_DIR}/runs/wing_gust_3d
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/wing_gust_3d_flexible --label rigid
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/runs/overlay_refused)
+set_tests_properties(cli.overlay.labels_must_match PROPERTIES
+  PASS_REGULAR_EXPRESSION "1 --label for 2 run directories[^\n]*\nexited 1 as expected")
+add_test(NAME cli.overlay.not_a_run
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/exit_status.sh 1 $<TARGET_FILE:gustwb> overlay ${CMAKE_CURRENT_SOURCE_DIR}/coupled
+                 --output ${CMAKE_CURRENT_BINARY_DIR}/runs/overlay_refused)
+set_tests_properties(cli.overlay.not_a_run PROPERTIES
+  PASS_REGULAR_EXPRESSION "coupled: not a gustwb run directory [(]it has no history.csv[)]\nexited 1 as expected")
 # Sweeps (issues 16 and 19): the shipped gust-gradient sweep writes a row a case and its plot;
 # the pitch-damping sweep finds where the short period's damping crosses zero, against the closed
 # form Cm_q = 2 CL_alpha I_yy / (m c^2) = 3.0912 (see its header: linear interpolation between

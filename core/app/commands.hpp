@@ -46,7 +46,17 @@ int run(const RunOptions& options);
 // A workflow's sweep (sweep_command.cpp): called by run() for a workflow with a sweep section.
 int runSweep(const RunOptions& options, const Workflow& workflow, PluginRegistry& registry);
 // The frequencies and damping ratios in a history column (damping_command.cpp).
+struct OverlayOptions {
+  std::vector<std::filesystem::path> run_dirs;
+  std::vector<std::string> labels;  // one a run directory, or none (their case names)
+  std::filesystem::path output;     // plots/ and peaks.csv
+  std::string title;                // the plots' title (default: "N runs")
+  bool compared = false;            // each run's compare_with histories too
+};
+
 int damping(const DampingOptions& options);
+
+int overlay(const OverlayOptions& options);
 // The images and plots of a finished run again, from its files (no solver).
 int render(const RenderOptions& options);
 int check(const std::filesystem::path& workflow, const std::vector<std::string>& overrides = {});

@@ -7,6 +7,7 @@
 //   gustwb check FILE [--set PATH=VALUE ...]
 //   gustwb plugins [KIND [NAME [SECTION]]]
 //   gustwb damping RUN_DIR --column NAME [--from T] [--to T] [--order M]
+//   gustwb overlay RUN_DIR RUN_DIR ... --output DIR [--label NAME ...] [--title T] [--compared]
 //   gustwb --version
 #include <cmath>
 
@@ -75,6 +76,19 @@ int main(int argc, char** argv) {
   damping->add_option("--order", damping_options.order, "Poles to fit (default: from the data)")
       ->check(CLI::NonNegativeNumber);
 
+  gustwb::app::OverlayOptions overlay_options;
+  auto* overlay = cli.add_subcommand(
+      "overlay", "Several runs' histories in one set of plots, and their peaks (peaks.csv)");
+  overlay->add_option("RUN_DIR", overlay_options.run_dirs, "Run directories, in legend order")
+      ->required();
+  overlay->add_option("--output,-o", overlay_options.output, "Folder for plots/ and peaks.csv")
+      ->required();
+  overlay->add_option("--label", overlay_options.labels,
+                      "A run's legend entry, one for each run directory (default: case names)");
+  overlay->add_option("--title", overlay_options.title, "The plots' title");
+  overlay->add_flag("--compared", overlay_options.compared,
+                    "Each run's compare_with histories too (history_<model>.csv)");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -98,5 +112,6 @@ int main(int argc, char** argv) {
     if (!std::isnan(to)) damping_options.to = to;
     return gustwb::app::damping(damping_options);
   }
+  if (*overlay) return gustwb::app::overlay(overlay_options);
   return gustwb::app::kExitBadInput;
 }
