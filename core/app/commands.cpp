@@ -343,7 +343,7 @@ int runOnThisRank(const RunOptions& options) {
     if (const int status = runWith(*models.aerodynamics, "", control); status != kExitOk)
       return status;
     for (std::size_t k = 0; k < models.comparisons.size(); ++k) {
-      const std::string name = wf.comparisons[k].entry->name;
+      const std::string name = wf.comparisons[k].label;
       log->info("the same case with aerodynamics model '{}' (compare_with)", name);
       RunControl comparison;
       comparison.stop = &g_stop;
@@ -368,8 +368,8 @@ int runOnThisRank(const RunOptions& options) {
       std::vector<TurbulenceRun> runs = {
           {wf.aerodynamics.entry->name, models.aerodynamics.get(), dir / kHistoryFile}};
       for (std::size_t k = 0; k < models.comparisons.size(); ++k)
-        runs.push_back({wf.comparisons[k].entry->name, models.comparisons[k].get(),
-                        dir / ("history_" + wf.comparisons[k].entry->name + ".csv")});
+        runs.push_back({wf.comparisons[k].label, models.comparisons[k].get(),
+                        dir / ("history_" + wf.comparisons[k].label + ".csv")});
       writeTurbulenceResponse(wf, *models.gust, models.structure->modes(), runs, dir, log);
       log->info("wrote {} and {}", (dir / "turbulence.csv").string(),
                 (dir / "spectra.csv").string());

@@ -189,13 +189,13 @@ int confirmCritical(const RunOptions& options, PluginRegistry& registry, const W
         overrides.push_back(sweep.also[d].key + "=" + rows[critical].also[d]);
       if (k >= done) {
         log->info("confirmation {} of {}: {} = {:.9g} with aerodynamics '{}', into {}", k + 1,
-                  total, sweep.key, value, model.entry->name, case_dir.string());
+                  total, sweep.key, value, model.label, case_dir.string());
         if (const int status = runCase(options, overrides, case_dir, k == done && options.resume);
             status != kExitOk) {
           log->error(
               "the sweep stopped in confirmation {} ({} = {:.9g}, '{}', exit {}); `gustwb run {} "
               "--resume {}` continues it",
-              k + 1, sweep.key, value, model.entry->name, status, options.workflow.string(),
+              k + 1, sweep.key, value, model.label, status, options.workflow.string(),
               dir.string());
           return status;
         }
@@ -204,15 +204,15 @@ int confirmCritical(const RunOptions& options, PluginRegistry& registry, const W
           summarized(sweep, value, case_dir, caseReference(options, registry, sweep, overrides));
       if (sorted[i] == &rows[critical])
         critical_histories.push_back(
-            {fmt::format("{} ({})", model.entry->name, name), case_dir / kHistoryFile});
-      table += fmt::format("{},{},{:.9g}", name, model.entry->name, value);
+            {fmt::format("{} ({})", model.label, name), case_dir / kHistoryFile});
+      table += fmt::format("{},{},{:.9g}", name, model.label, value);
       for (std::size_t m = 0; m < sweep.monitors.size(); ++m) {
         const double searched = sorted[i]->peak(m), peak = confirmed.peak(m);
         const double ratio = searched > 0.0 ? peak / searched : 0.0;
         table += fmt::format(",{:.9g},{:.9g},{:.6g}", searched, peak, ratio);
         log->info(
             "  {} = {:.6g}: peak |{}| {:.6g} with '{}' against {:.6g} searched (ratio {:.4f})",
-            sweep.key, value, sweep.monitors[m], peak, model.entry->name, searched, ratio);
+            sweep.key, value, sweep.monitors[m], peak, model.label, searched, ratio);
       }
       table += "\n";
       if (k >= done) writeTable(dir / "confirm.csv", table, "the confirmation table");
@@ -269,7 +269,7 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
       std::vector<std::string> said;
       for (const auto& d : e.diagnostics())
         said.push_back(fmt::format("sweep.confirm_with[{}] ('{}') as a case's aerodynamics: {}",
-                                   m + 1, sweep.confirm[m].entry->name, d));
+                                   m + 1, sweep.confirm[m].label, d));
       throw Error(said);
     }
   }

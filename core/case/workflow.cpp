@@ -243,7 +243,7 @@ PluginSelection selectPluginAt(const io::YamlNode* node, const io::YamlNode& par
                                const std::string& section, const std::string& key, PluginKind kind,
                                const PluginRegistry& registry,
                                const std::filesystem::path& base_dir, Diagnostics& diagnostics,
-                               bool optional) {
+                               bool optional, const std::string& extra_key = "") {
   PluginSelection selection;
   const std::string kind_name(toString(kind));
   if (!node && optional) return selection;
@@ -279,9 +279,12 @@ PluginSelection selectPluginAt(const io::YamlNode* node, const io::YamlNode& par
     return selection;
   }
   const std::string owner = kind_name + " plugin '" + name->scalar + "'";
-  selection.params =
-      validateSection(selection.entry->schema, node, SectionRef{section, owner, node->where},
-                      base_dir, diagnostics, {key}, pluginLookup(registry));
+  const SectionRef where{section, owner, node->where};
+  selection.params = extra_key.empty()
+                         ? validateSection(selection.entry->schema, node, where, base_dir,
+                                           diagnostics, {key}, pluginLookup(registry))
+                         : validateSection(selection.entry->schema, node, where, base_dir,
+                                           diagnostics, {key, extra_key}, pluginLookup(registry));
   return selection;
 }
 
@@ -372,9 +375,33 @@ std::vector<std::string> readSweepMonitors(const io::YamlNode& sweep, Diagnostic
   return out;
 }
 
+// An entry's `label`: letters, digits, '_', '-' and '.', as a file name's part; the model's name
+// when the entry has none. section: the entry's path in messages.
+void readModelLabel(const io::YamlNode* item, const std::string& section,
+                    PluginSelection& selection, Diagnostics& diagnostics) {
+  if (!selection.entry) return;
+  selection.label = selection.entry->name;
+  const io::YamlNode* node = item && item->isMap() ? item->find("label") : nullptr;
+  if (!node) return;
+  const bool name_like =
+      node->kind == io::YamlNode::Kind::Scalar && !node->scalar.empty() &&
+      std::all_of(node->scalar.begin(), node->scalar.end(), [](char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.';
+      });
+  if (!name_like) {
+    diagnostics.error(node->where, section + ".label",
+                      "expected a name of letters, digits, '_', '-' and '.' (its history is "
+                      "history_<label>.csv), found " +
+                          node->describe());
+    return;
+  }
+  selection.label = node->scalar;
+}
+
 // parent.key (compare_with, sweep.confirm_with): one aerodynamic model (a mapping) or several
 // (a list of them), each run through the same case: a ladder of fidelity in one run directory.
-// A model once: its history is history_<model>.csv. label: the key's path in messages.
+// A label once (the model's name unless the entry's `label` gives another): its history is
+// history_<label>.csv. label: the key's path in messages.
 std::vector<PluginSelection> selectModels(const io::YamlNode& parent, const std::string& key,
                                           const std::string& label, const PluginRegistry& registry,
                                           const std::filesystem::path& base_dir,
@@ -384,26 +411,32 @@ std::vector<PluginSelection> selectModels(const io::YamlNode& parent, const std:
   if (!node) return out;
   if (node->kind != io::YamlNode::Kind::Sequence) {
     out.push_back(selectPluginAt(node, parent, label, "model", PluginKind::Aerodynamics, registry,
-                                 base_dir, diagnostics, false));
+                                 base_dir, diagnostics, false, "label"));
+    readModelLabel(node, label, out.back(), diagnostics);
     return out;
   }
   if (node->items.empty())
     diagnostics.error(node->where, label,
                       "expected one aerodynamic model or a list of them, found an empty list");
-  for (std::size_t k = 0; k < node->items.size(); ++k)
-    out.push_back(selectPluginAt(&node->items[k], parent, fmt::format("{}[{}]", label, k + 1),
-                                 "model", PluginKind::Aerodynamics, registry, base_dir, diagnostics,
-                                 false));
+  for (std::size_t k = 0; k < node->items.size(); ++k) {
+    const std::string section = fmt::format("{}[{}]", label, k + 1);
+    out.push_back(selectPluginAt(&node->items[k], parent, section, "model",
+                                 PluginKind::Aerodynamics, registry, base_dir, diagnostics, false,
+                                 "label"));
+    readModelLabel(&node->items[k], section, out.back(), diagnostics);
+  }
   for (std::size_t k = 0; k < out.size(); ++k)
     for (std::size_t j = 0; j < k; ++j)
-      if (out[k].entry && out[j].entry && out[k].entry == out[j].entry) {
+      if (out[k].entry && out[j].entry && out[k].label == out[j].label) {
         const io::YamlNode& item = node->items[k];
-        const io::YamlNode* name = item.find("model");
-        diagnostics.error(name ? name->where : item.where,
-                          fmt::format("{}[{}].model", label, k + 1),
-                          fmt::format("expected each model once (its history is history_{}.csv), "
-                                      "found '{}' again (it is {}[{}] too)",
-                                      out[k].entry->name, out[k].entry->name, label, j + 1));
+        const io::YamlNode* name = item.find("label");
+        if (!name) name = item.find("model");
+        diagnostics.error(
+            name ? name->where : item.where,
+            fmt::format("{}[{}].{}", label, k + 1, item.find("label") ? "label" : "model"),
+            fmt::format("expected each label once (its history is history_{}.csv), found '{}' "
+                        "again (it is {}[{}]'s too; a model taken twice needs a label)",
+                        out[k].label, out[k].label, label, j + 1));
       }
   return out;
 }
@@ -727,7 +760,8 @@ namespace {
 // item: as an item of the list `name` (its first line "  - "), for a list of sections.
 void writeSection(std::ostringstream& out, const std::string& name, const ParamSchema& schema,
                   const ParamSet& params, const std::string& selector_key = "",
-                  const std::string& selector_value = "", bool item = false) {
+                  const std::string& selector_value = "", bool item = false,
+                  const std::string& label = "") {
   const char* indent = item ? "    " : "  ";
   bool first = true;
   // The first line of an item opens it with "- ".
@@ -738,6 +772,7 @@ void writeSection(std::ostringstream& out, const std::string& name, const ParamS
   };
   if (!item) out << name << ":\n";
   if (!selector_key.empty()) out << lead() << selector_key << ": " << selector_value << "\n";
+  if (!label.empty() && label != selector_value) out << lead() << "label: " << label << "\n";
   for (const auto& spec : schema.specs()) {
     if (!params.has(spec.name())) continue;
     const std::string value = formatValue(params.value(spec.name()));
@@ -790,12 +825,14 @@ std::string resolvedYaml(const Workflow& wf) {
                wf.aerodynamics.entry->name);
   if (wf.comparisons.size() == 1 && wf.comparisons.front().entry) {
     const PluginSelection& c = wf.comparisons.front();
-    writeSection(out, "compare_with", c.entry->schema, c.params, "model", c.entry->name);
+    writeSection(out, "compare_with", c.entry->schema, c.params, "model", c.entry->name, false,
+                 c.label);
   } else if (!wf.comparisons.empty()) {
     out << "compare_with:\n";
     for (const PluginSelection& c : wf.comparisons)
       if (c.entry)
-        writeSection(out, "compare_with", c.entry->schema, c.params, "model", c.entry->name, true);
+        writeSection(out, "compare_with", c.entry->schema, c.params, "model", c.entry->name, true,
+                     c.label);
   }
   if (wf.structure.entry)
     writeSection(out, "structure", wf.structure.entry->schema, wf.structure.params, "plugin",
@@ -828,8 +865,13 @@ std::string resolvedYaml(const Workflow& wf) {
     }
     if (!wf.sweep.confirm.empty()) {
       out << "  confirm_with:\n";
-      for (const PluginSelection& c : wf.sweep.confirm)
-        out << "    - " << flowYaml(c, "model") << "\n";
+      for (const PluginSelection& c : wf.sweep.confirm) {
+        std::string entry = flowYaml(c, "model");  // "{model: <name>, ...}"
+        if (c.entry && c.label != c.entry->name)
+          entry.insert(std::string("{model: ").size() + c.entry->name.size(),
+                       ", label: " + c.label);
+        out << "    - " << entry << "\n";
+      }
     }
   }
   if (!wf.plugin_paths.empty()) {

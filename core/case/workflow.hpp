@@ -21,6 +21,10 @@ namespace gustwb {
 struct PluginSelection {
   const PluginEntry* entry = nullptr;
   ParamSet params;
+  // compare_with and sweep.confirm_with: the name of its history (history_<label>.csv) and its
+  // legend entry; the model's name unless the entry's `label` gives another (the same model
+  // twice, with two lift slopes).
+  std::string label;
 };
 
 struct TimeSettings {

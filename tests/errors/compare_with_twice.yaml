@@ -1,5 +1,6 @@
-# A ladder of fidelity that names one model twice (their histories would share a file).
-# expect: {file}:22:12: error: compare_with[2].model: expected each model once (its history is history_quasi_steady.csv), found 'quasi_steady' again (it is compare_with[1] too)
+# A ladder of fidelity that names one model twice without labels (their histories would share a
+# file).
+# expect: {file}:23:12: error: compare_with[2].model: expected each label once (its history is history_quasi_steady.csv), found 'quasi_steady' again (it is compare_with[1]'s too; a model taken twice needs a label)
 case: error_case
 reference:
   mach: 0.9
