@@ -531,6 +531,59 @@ set_tests_properties(workflow.run.sst_cruise_m2.coarse PROPERTIES
   PASS_REGULAR_EXPRESSION
     "steady solution: [^\n]*CL = 0[.]0(6[5-9]|7[0-2])[0-9],[^\n]*\n[^\n]*wing: CL = 0[.]05[0-9][0-9],[^\n]*\n[^\n]*body: CL = 0[.]01[0-9][0-9],"
   FAIL_REGULAR_EXPRESSION "error")
+# The paper's SST cases (issue 17), each a few steps on the coarse grid from the CI's coarse
+# cruise (the shipped level is medium, run by hand: docs/sst_results.md has its figures): 20
+# steps of the rigid cases' 0.5 c/V, 40 of the flexible ones' 0.25, to t = 10 c/V, the gust
+# (front 3 chords ahead of the centre of gravity) well onto the wing. Each writes its history
+# (the flexible ones' six plate modes after the rigid freedoms) and the compared quasi-steady
+# models' histories, one a label.
+foreach(wf IN ITEMS sst_harmonic_plunge sst_harmonic_pitch sst_1mcos_rigid sst_1mcos_rigid_pitch
+                    sst_1mcos_flexible sst_1mcos_flexible_pitch sst_harmonic_m2 sst_1mcos_m2)
+  set(cruise sst_cruise_m09)
+  if(wf MATCHES "_m2$")
+    set(cruise sst_cruise_m2)
+  endif()
+  set(steps 20)
+  if(wf MATCHES "flexible")
+    set(steps 40)
+  endif()
+  add_test(NAME workflow.check.${wf}
+           COMMAND gustwb check ${PROJECT_SOURCE_DIR}/workflows/${wf}.yaml)
+  add_test(NAME workflow.run.${wf}.coarse
+           COMMAND gustwb run ${PROJECT_SOURCE_DIR}/workflows/${wf}.yaml
+                   --set aerodynamics.grid.level=coarse --set aerodynamics.multigrid_levels=3
+                   --set aerodynamics.initial_solution=${CMAKE_CURRENT_BINARY_DIR}/runs/${cruise}_coarse/cruise.flow
+                   --set time.steps=${steps} --set output.images=false
+                   --output ${CMAKE_CURRENT_BINARY_DIR}/runs/${wf}_coarse --force)
+  set_tests_properties(workflow.run.${wf}.coarse PROPERTIES
+    DEPENDS workflow.run.${cruise}.coarse
+    PASS_REGULAR_EXPRESSION "done: ${steps} steps in [0-9.]+ s; peak dn = 0[.][0-9]+ g at t = [0-9.]+ c/V"
+    FAIL_REGULAR_EXPRESSION "error")
+endforeach()
+# Their histories' shape: 21 or 41 rows, the right generalized coordinates, and the quasi-steady
+# model once with the cruise's lift slope and once with the paper's (history_<label>.csv).
+foreach(wf IN ITEMS sst_harmonic_plunge sst_harmonic_pitch sst_1mcos_rigid sst_1mcos_rigid_pitch
+                    sst_harmonic_m2 sst_1mcos_m2)
+  add_test(NAME workflow.files.${wf}.coarse
+           COMMAND ${CMAKE_COMMAND} -E cat
+                   ${CMAKE_CURRENT_BINARY_DIR}/runs/${wf}_coarse/history_quasi_steady.csv
+                   ${CMAKE_CURRENT_BINARY_DIR}/runs/${wf}_coarse/history_quasi_steady_paper.csv)
+  set_tests_properties(workflow.files.${wf}.coarse PROPERTIES
+    DEPENDS workflow.run.${wf}.coarse
+    PASS_REGULAR_EXPRESSION "^step,[^\n]*\n(.*\n)*20,10,[^\n]*\nstep,[^\n]*\n(.*\n)*20,10,")
+endforeach()
+add_test(NAME workflow.files.sst_1mcos_flexible.coarse
+         COMMAND ${CMAKE_COMMAND} -E cat
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_1mcos_flexible_coarse/history.csv)
+set_tests_properties(workflow.files.sst_1mcos_flexible.coarse PROPERTIES
+  DEPENDS workflow.run.sst_1mcos_flexible.coarse
+  PASS_REGULAR_EXPRESSION "^step,[^\n]*,q1 [[]m[]],q2 [[]-[]],[^\n]*,q7 [[]-[]],F1 [[]N[]],[^\n]*\n(.*\n)*40,10,")
+add_test(NAME workflow.files.sst_1mcos_flexible_pitch.coarse
+         COMMAND ${CMAKE_COMMAND} -E cat
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_1mcos_flexible_pitch_coarse/history.csv)
+set_tests_properties(workflow.files.sst_1mcos_flexible_pitch.coarse PROPERTIES
+  DEPENDS workflow.run.sst_1mcos_flexible_pitch.coarse
+  PASS_REGULAR_EXPRESSION "^step,[^\n]*,q1 [[]m[]],q2 [[]rad[]],[^\n]*,q8 [[]-[]],F1 [[]N[]],[^\n]*\n(.*\n)*40,10,")
 # RAE 2822 case 9 against the AR-138 experiment: the residual down 10 orders, CL within 3 % of
 # 0.803 (0.7790 to 0.8269), CD within 5 % of 0.0168 (0.01596 to 0.01764).
 set_tests_properties(workflow.run.rae2822_case9 PROPERTIES
