@@ -77,7 +77,7 @@ gust:
   start_chords: -3.0
 time:
   dt: 0.5
-  steps: 600                # 300 chords flown, 50 steps over the gust, more than three periods of the motion
+  steps: 600                # 300 chords flown: 50 steps over the gust, 3.6 periods of the motion
   subiterations: 3
 output:
   fields_every: 100
