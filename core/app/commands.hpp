@@ -50,7 +50,7 @@ struct OverlayOptions {
   std::vector<std::filesystem::path> run_dirs;
   std::vector<std::string> labels;  // one a run directory, or none (their case names)
   std::filesystem::path output;     // plots/ and peaks.csv
-  std::string title;                // the plots' title (default: "N runs")
+  std::string title;                // the plots' title (default: the one run's label, or "N runs")
   bool compared = false;            // each run's compare_with histories too
 };
 

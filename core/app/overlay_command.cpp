@@ -96,8 +96,11 @@ int overlay(const OverlayOptions& options) {
       std::cerr << "gustwb overlay: no plots: " << display.reason() << "\n";
       return kExitOk;
     }
-    const std::string title =
-        options.title.empty() ? fmt::format("{} runs", options.run_dirs.size()) : options.title;
+    // The default title: the one run's label, or how many runs there are.
+    const std::string title = !options.title.empty() ? options.title
+                              : options.run_dirs.size() == 1
+                                  ? runs.front().label
+                                  : fmt::format("{} runs", options.run_dirs.size());
     const auto written = render::writeHistoryPlots(runs, title, options.output / "plots");
     std::cout << fmt::format("drew {} plots into {}\n", written.size(),
                              (options.output / "plots").string());
