@@ -281,18 +281,23 @@ set_tests_properties(workflow.files.naca0012_pitching_agard_ct5.theta
 # README and the closing notes give its figures), three multigrid levels for the coarse grid.
 # The SST cruises' loads settle to four digits in 100 cycles (their residual stalls near four
 # orders at the wing-body junction): CI runs 300.
-foreach(wf IN ITEMS onera_m6_euler supersonic_rectangular_wing sst_cruise_m09 sst_cruise_m2)
-  set(extra)
-  if(wf MATCHES "^sst_cruise")
-    set(extra --set aerodynamics.steady_iterations=300)
-  endif()
+# workflow.check.<wf> and workflow.run.<wf>.coarse: a shipped 3D workflow checked, and run on its
+# coarse level with three multigrid levels (and the further --set options given).
+function(add_coarse_workflow_tests wf)
   add_test(NAME workflow.check.${wf}
            COMMAND gustwb check ${PROJECT_SOURCE_DIR}/workflows/${wf}.yaml)
   add_test(NAME workflow.run.${wf}.coarse
            COMMAND gustwb run ${PROJECT_SOURCE_DIR}/workflows/${wf}.yaml
                    --set aerodynamics.grid.level=coarse --set aerodynamics.multigrid_levels=3
-                   ${extra}
+                   ${ARGN}
                    --output ${CMAKE_CURRENT_BINARY_DIR}/runs/${wf}_coarse --force)
+endfunction()
+foreach(wf IN ITEMS onera_m6_euler supersonic_rectangular_wing sst_cruise_m09 sst_cruise_m2)
+  set(extra)
+  if(wf MATCHES "^sst_cruise")
+    set(extra --set aerodynamics.steady_iterations=300)
+  endif()
+  add_coarse_workflow_tests(${wf} ${extra})
 endforeach()
 # ONERA M6, coarse (30720 cells): six orders, and the loads of this level (a regression: CL
 # 0.2516, CD 0.0349 when written; within 1 % and 3 %). Its Cp cuts, the Cp plots over the
@@ -547,14 +552,9 @@ foreach(wf IN ITEMS sst_harmonic_plunge sst_harmonic_pitch sst_1mcos_rigid sst_1
   if(wf MATCHES "flexible")
     set(steps 40)
   endif()
-  add_test(NAME workflow.check.${wf}
-           COMMAND gustwb check ${PROJECT_SOURCE_DIR}/workflows/${wf}.yaml)
-  add_test(NAME workflow.run.${wf}.coarse
-           COMMAND gustwb run ${PROJECT_SOURCE_DIR}/workflows/${wf}.yaml
-                   --set aerodynamics.grid.level=coarse --set aerodynamics.multigrid_levels=3
-                   --set aerodynamics.initial_solution=${CMAKE_CURRENT_BINARY_DIR}/runs/${cruise}_coarse/cruise.flow
-                   --set time.steps=${steps} --set output.images=false
-                   --output ${CMAKE_CURRENT_BINARY_DIR}/runs/${wf}_coarse --force)
+  add_coarse_workflow_tests(${wf}
+    --set aerodynamics.initial_solution=${CMAKE_CURRENT_BINARY_DIR}/runs/${cruise}_coarse/cruise.flow
+    --set time.steps=${steps} --set output.images=false)
   set_tests_properties(workflow.run.${wf}.coarse PROPERTIES
     DEPENDS workflow.run.${cruise}.coarse
     PASS_REGULAR_EXPRESSION "done: ${steps} steps in [0-9.]+ s; peak dn = 0[.][0-9]+ g at t = [0-9.]+ c/V"
