@@ -572,18 +572,21 @@ foreach(wf IN ITEMS sst_harmonic_plunge sst_harmonic_pitch sst_1mcos_rigid sst_1
     DEPENDS workflow.run.${wf}.coarse
     PASS_REGULAR_EXPRESSION "^step,[^\n]*\n(.*\n)*20,10,[^\n]*\nstep,[^\n]*\n(.*\n)*20,10,")
 endforeach()
-add_test(NAME workflow.files.sst_1mcos_flexible.coarse
-         COMMAND ${CMAKE_COMMAND} -E cat
-                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_1mcos_flexible_coarse/history.csv)
-set_tests_properties(workflow.files.sst_1mcos_flexible.coarse PROPERTIES
-  DEPENDS workflow.run.sst_1mcos_flexible.coarse
-  PASS_REGULAR_EXPRESSION "^step,[^\n]*,q1 [[]m[]],q2 [[]-[]],[^\n]*,q7 [[]-[]],F1 [[]N[]],[^\n]*\n(.*\n)*40,10,")
-add_test(NAME workflow.files.sst_1mcos_flexible_pitch.coarse
-         COMMAND ${CMAKE_COMMAND} -E cat
-                 ${CMAKE_CURRENT_BINARY_DIR}/runs/sst_1mcos_flexible_pitch_coarse/history.csv)
-set_tests_properties(workflow.files.sst_1mcos_flexible_pitch.coarse PROPERTIES
-  DEPENDS workflow.run.sst_1mcos_flexible_pitch.coarse
-  PASS_REGULAR_EXPRESSION "^step,[^\n]*,q1 [[]m[]],q2 [[]rad[]],[^\n]*,q8 [[]-[]],F1 [[]N[]],[^\n]*\n(.*\n)*40,10,")
+# The flexible ones' plate modes follow the rigid freedoms: q2 ... q7 after the plunge, q3 ... q8
+# after plunge and pitch (q2 the pitch, in radians).
+foreach(wf IN ITEMS sst_1mcos_flexible sst_1mcos_flexible_pitch)
+  set(q2 "q2 [[]-[]]")
+  set(last q7)
+  if(wf MATCHES "pitch$")
+    set(q2 "q2 [[]rad[]]")
+    set(last q8)
+  endif()
+  add_test(NAME workflow.files.${wf}.coarse
+           COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/runs/${wf}_coarse/history.csv)
+  set_tests_properties(workflow.files.${wf}.coarse PROPERTIES
+    DEPENDS workflow.run.${wf}.coarse
+    PASS_REGULAR_EXPRESSION "^step,[^\n]*,q1 [[]m[]],${q2},[^\n]*,${last} [[]-[]],F1 [[]N[]],[^\n]*\n(.*\n)*40,10,")
+endforeach()
 # RAE 2822 case 9 against the AR-138 experiment: the residual down 10 orders, CL within 3 % of
 # 0.803 (0.7790 to 0.8269), CD within 5 % of 0.0168 (0.01596 to 0.01764).
 set_tests_properties(workflow.run.rae2822_case9 PROPERTIES
