@@ -5,8 +5,8 @@
 #
 #   gustwb run workflows/sst_1mcos_m2.yaml
 #
-# Run time on this 2-core machine (one core): about 16 minutes on the medium grid, 4 of them the
-# cruise; CI runs the coarse grid for a few steps.
+# Run time on this 2-core machine (one core): about 17 minutes on the medium grid (the cruise 4,
+# the 600 steps 13); CI runs the coarse grid for 10 c/V.
 #
 # The stand-in is the 3D issue's (sst_cruise_m09.yaml says what it is and how it differs from
 # NEXST-1): Euler, HLLEW, the medium C-H grid (442368 cells). Mass, inertia and centre of gravity

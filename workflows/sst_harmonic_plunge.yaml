@@ -8,8 +8,8 @@
 #
 #   gustwb run workflows/sst_harmonic_plunge.yaml
 #
-# Run time on this 2-core machine (one core): about 14 minutes on the medium grid, 4 of them the
-# cruise; CI runs the coarse grid for a few steps.
+# Run time on this 2-core machine (one core): about 15 minutes on the medium grid (the cruise 4,
+# the 500 steps 11); CI runs the coarse grid for 10 c/V.
 #
 # The stand-in is the 3D issue's (sst_cruise_m09.yaml says what it is and how it differs from
 # NEXST-1): Euler, HLLEW, the medium C-H grid (442368 cells). Mass, inertia and centre of gravity
