@@ -48,13 +48,33 @@ void FlowSolver::setViscous(const ViscousSettings& settings) {
 
 int FlowSolver::wallNormalDirection(std::size_t bi) const {
   const FlowBlock& b = blocks_[bi];
-  int wall = -1, symmetry = -1, last = -1;
+  int symmetry = -1, last = -1;
   for (int d = 0; d < 3; ++d)
     if (!b.thin[d]) last = d;
+  // The mean height V / |S| [c] of the cells on each direction's wall faces.
+  std::array<double, 3> height{0.0, 0.0, 0.0};
+  std::array<long, 3> walls{0, 0, 0};
   for (const FaceBoundary& fb : boundaries_.faces()[bi])
-    for (BoundaryKind k : fb.kind) {
-      if (k == BoundaryKind::SlipWall) wall = fb.face / 2;
-      if (k == BoundaryKind::Symmetry) symmetry = fb.face / 2;
+    for (long c = 0; c < fb.extent[1]; ++c)
+      for (long a = 0; a < fb.extent[0]; ++a) {
+        const BoundaryKind kind = fb.kind[std::size_t(a + fb.extent[0] * c)];
+        if (kind == BoundaryKind::Symmetry) symmetry = fb.face / 2;
+        if (kind != BoundaryKind::SlipWall) continue;
+        const double area = outwardArea(b, fb.face, a, c).norm();
+        if (!(area > 0.0)) continue;
+        const auto cell = faceCell(b, fb.face, a, c, 1);
+        height[std::size_t(fb.face / 2)] += b.volume(cell[0], cell[1], cell[2]) / area;
+        ++walls[std::size_t(fb.face / 2)];
+      }
+  // Walls in two directions (a wing on the k-min face and a body wrapped into the root plane,
+  // j-min): the thin layer is the one the grid resolves, where the wall cells are thinnest.
+  int wall = -1;
+  double thinnest = std::numeric_limits<double>::infinity();
+  for (int d = 0; d < 3; ++d)
+    if (walls[std::size_t(d)] > 0 &&
+        height[std::size_t(d)] / double(walls[std::size_t(d)]) < thinnest) {
+      thinnest = height[std::size_t(d)] / double(walls[std::size_t(d)]);
+      wall = d;
     }
   return wall >= 0 ? wall : symmetry >= 0 ? symmetry : last;
 }

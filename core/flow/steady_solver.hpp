@@ -144,8 +144,9 @@ class FlowSolver {
   bool implicit_lines_ = false;
   double vortex_span_ = 1.0;  // [c]
 
-  // The direction normal to block bi's wall faces, else to its symmetry faces, else its last
-  // direction with cells.
+  // The direction normal to block bi's wall faces (of walls in two directions, the one whose
+  // wall cells are thinnest on average: the boundary layer's), else to its symmetry faces, else
+  // its last direction with cells.
   int wallNormalDirection(std::size_t bi) const;
 };
 

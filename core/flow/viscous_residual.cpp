@@ -73,6 +73,10 @@ void ViscousResidual::add(FlowBlock& b) {
 
 Eigen::Vector3d wallViscousForce(const FlowBlock& b, int face, long a, long c,
                                  const ViscousSettings& s) {
+  // The thin layer keeps the derivatives along the block's viscous direction only: a wall
+  // across another direction (a body wrapped into a wing grid's root plane) has no stress in
+  // the equations, and none in the loads either.
+  if (!s.full_terms && face / 2 != b.viscous_direction) return Eigen::Vector3d::Zero();
   const double T_of = s.gamma * s.mach * s.mach;
   const auto in = faceCell(b, face, a, c, 1), halo = faceCell(b, face, a, c, -1);
   const long mi = b.index(in[0], in[1], in[2]), mh = b.index(halo[0], halo[1], halo[2]);

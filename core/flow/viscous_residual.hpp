@@ -48,7 +48,8 @@ inline double sutherlandViscosity(double T, double S) {
 }
 
 // The viscous force of the flow on one wall face (block face `face`, face cell (a, c)): its
-// traction times its area [rho_inf V_inf^2 c^2].
+// traction times its area [rho_inf V_inf^2 c^2]; zero on a face across another direction than
+// the block's viscous one (thin layer), as the equations have it.
 Eigen::Vector3d wallViscousForce(const FlowBlock& b, int face, long a, long c,
                                  const ViscousSettings& settings);
 
