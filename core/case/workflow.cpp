@@ -800,8 +800,11 @@ std::vector<std::vector<std::string>> SweepSettings::combinations() const {
   return out;
 }
 
-std::string flowYaml(const PluginSelection& selection, const std::string& selector_key) {
+std::string flowYaml(const PluginSelection& selection, const std::string& selector_key,
+                     bool with_label) {
   std::string out = "{" + selector_key + ": " + (selection.entry ? selection.entry->name : "");
+  if (with_label && selection.entry && selection.label != selection.entry->name)
+    out += ", label: " + selection.label;
   for (const auto& e : selection.params.entries())
     out += ", " + e.name + ": " + formatValue(e.value);
   return out + "}";
@@ -865,13 +868,8 @@ std::string resolvedYaml(const Workflow& wf) {
     }
     if (!wf.sweep.confirm.empty()) {
       out << "  confirm_with:\n";
-      for (const PluginSelection& c : wf.sweep.confirm) {
-        std::string entry = flowYaml(c, "model");  // "{model: <name>, ...}"
-        if (c.entry && c.label != c.entry->name)
-          entry.insert(std::string("{model: ").size() + c.entry->name.size(),
-                       ", label: " + c.label);
-        out << "    - " << entry << "\n";
-      }
+      for (const PluginSelection& c : wf.sweep.confirm)
+        out << "    - " << flowYaml(c, "model", true) << "\n";
     }
   }
   if (!wf.plugin_paths.empty()) {

@@ -137,7 +137,9 @@ Workflow loadWorkflow(const std::filesystem::path& file, PluginRegistry& registr
 // comments: what `gustwb check` prints and what a run directory keeps.
 std::string resolvedYaml(const Workflow& workflow);
 // A plugin section as one line of flow YAML, every parameter given ("{model: cfd, grid: {...},
-// ...}"): for an override (--set aerodynamics=...) and a list item.
-std::string flowYaml(const PluginSelection& selection, const std::string& selector_key);
+// ...}"): for an override (--set aerodynamics=...) and a list item; with_label: the selection's
+// label after its name where it differs from it (a compare_with or confirm_with entry as written).
+std::string flowYaml(const PluginSelection& selection, const std::string& selector_key,
+                     bool with_label = false);
 
 }  // namespace gustwb

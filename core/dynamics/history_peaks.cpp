@@ -1,7 +1,5 @@
 #include "dynamics/history_peaks.hpp"
 
-#include <cmath>
-
 #include <fmt/format.h>
 
 #include "gustwb/error.hpp"
@@ -10,10 +8,6 @@ namespace gustwb::dynamics {
 
 namespace {
 constexpr const char* kTimeConvective = "t [c/V]";
-}
-
-double ColumnPeak::largestMagnitude() const {
-  return std::abs(min) > std::abs(max) ? min : max;
 }
 
 std::vector<ColumnPeak> historyPeaks(const io::HistoryTable& table) {

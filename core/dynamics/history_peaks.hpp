@@ -14,7 +14,6 @@ struct ColumnPeak {
   std::string column;               // "dn [g]", with its units
   double max = 0.0, t_max = 0.0;    // the largest value and its first time [c/V]
   double min = 0.0, t_min = 0.0;    // the smallest value and its first time [c/V]
-  double largestMagnitude() const;  // max |value|, with its sign
 };
 
 // One peak a column, in the history's column order. Throws gustwb::Error naming the file when

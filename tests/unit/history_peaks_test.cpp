@@ -33,9 +33,10 @@ TEST(HistoryPeaks, EachColumnsExtremesAtTheirFirstTimesTheTimesLeftOut) {
   EXPECT_DOUBLE_EQ(peaks[0].t_max, 0.5);  // the first of two equal maxima
   EXPECT_DOUBLE_EQ(peaks[0].min, -0.3);
   EXPECT_DOUBLE_EQ(peaks[0].t_min, 1.0);
-  EXPECT_DOUBLE_EQ(peaks[0].largestMagnitude(), 0.8);
   EXPECT_EQ(peaks[1].column, "theta [deg]");
-  EXPECT_DOUBLE_EQ(peaks[1].largestMagnitude(), -1.5);  // the sign kept
+  EXPECT_DOUBLE_EQ(peaks[1].max, 0.2);
+  EXPECT_DOUBLE_EQ(peaks[1].t_max, 1.0);
+  EXPECT_DOUBLE_EQ(peaks[1].min, -1.5);
   EXPECT_DOUBLE_EQ(peaks[1].t_min, 0.5);
 }
 
