@@ -1,5 +1,7 @@
 #include "flow/flow_block.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "gustwb/error.hpp"
@@ -42,6 +44,27 @@ FlowBlock makeFlowBlock(const mesh::StructuredBlock& grid) {
   for (Field* f : {&b.W, &b.Q, &b.R, &b.dQ}) f->resize(b.size());
   b.diagonal.assign(b.size(), 0.0);
   return b;
+}
+
+void zeroHalos(const FlowBlock& b, std::vector<double>& field) {
+  const std::array<long, 3> h = b.halo, n = b.cells;
+  double* f = field.data();
+  for (long k = -h[2]; k < n[2] + h[2]; ++k) {
+    double* plane = f + b.stride[2] * (k + h[2]);
+    if (k < 0 || k >= n[2]) {
+      std::fill_n(plane, b.stride[2], 0.0);
+      continue;
+    }
+    for (long j = -h[1]; j < n[1] + h[1]; ++j) {
+      double* row = plane + b.stride[1] * (j + h[1]);
+      if (j < 0 || j >= n[1]) {
+        std::fill_n(row, b.stride[1], 0.0);
+        continue;
+      }
+      std::fill_n(row, h[0], 0.0);
+      std::fill_n(row + h[0] + n[0], h[0], 0.0);
+    }
+  }
 }
 
 }  // namespace gustwb::flow

@@ -118,6 +118,11 @@ void forEachLine(const FlowBlock& b, Line&& line, bool reversed = false) {
     }
 }
 
+// Sets the halo cells of one of the block's cell arrays (size() entries) to zero and leaves its
+// interior cells as they are: the halo planes and rows as contiguous runs, the halos along the
+// contiguous direction two at each end of a line.
+void zeroHalos(const FlowBlock& b, std::vector<double>& field);
+
 // Sets up the block from its grid: metrics, strides, storage, and the thin directions (a
 // direction one cell thick must be an extrusion: its two faces equal and opposite).
 FlowBlock makeFlowBlock(const mesh::StructuredBlock& grid);

@@ -58,15 +58,14 @@ const std::array<std::array<std::vector<double>, 3>, 3>& InviscidResidual::unitF
 
 void InviscidResidual::compute(FlowBlock& b) {
   const auto& unit = unitFaces(b);
-  for (auto& r : b.R.v) std::fill(r.begin(), r.end(), 0.0);
+  // The contiguous direction a first: its pass sets every interior cell's R (a memset of the
+  // whole array and a read of it would otherwise come first), the others add to it. The halos'
+  // R is zero (the viscous terms of a boundary face add to it; nothing reads it).
+  for (auto& r : b.R.v) zeroHalos(b, r);
   const int a = b.contiguous();  // i, or j where i is thin (a 2D block in the j-k plane)
-  for (int d = 0; d < 3; ++d) {
-    if (b.thin[d]) continue;
-    if (d == a)
-      computeAlongLines(b, a, unit[std::size_t(a)]);
-    else
-      computeAcrossRows(b, d, a, unit[std::size_t(d)]);
-  }
+  computeAlongLines(b, a, unit[std::size_t(a)]);
+  for (int d = 0; d < 3; ++d)
+    if (d != a && !b.thin[d]) computeAcrossRows(b, d, a, unit[std::size_t(d)]);
 }
 
 void InviscidResidual::fallBackToFirstOrder(const FlowBlock& b, long faces, long left_of_face0,
@@ -156,8 +155,8 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAlongLines(
       for (int v = 0; v < kVars; ++v) {
         double* r = b.R.v[v].data() + base;
         const double* F = fluxes_[v].data();
-        // Out through the face above, in through the face below.
-        for (long f = 0; f < n; ++f) r[f] += F[f + 1] - F[f];
+        // Out through the face above, in through the face below: the first pass sets R.
+        for (long f = 0; f < n; ++f) r[f] = F[f + 1] - F[f];
       }
     }
 }

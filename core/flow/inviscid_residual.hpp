@@ -20,14 +20,14 @@ class InviscidResidual {
   // Tells the flux scheme whether the flow has viscous terms (GasModel::viscous).
   void setViscous(bool viscous) { gas_.viscous = viscous; }
 
-  // R of every interior cell of b (R is zeroed first); W must hold valid halos.
+  // R of every interior cell of b (the halos' R is zeroed); W must hold valid halos.
   void compute(FlowBlock& b);
 
  private:
   static constexpr long kRowBatch = 64;  // faces in a batch across rows (computeAcrossRows)
   void resize(std::size_t faces);
-  // The faces normal to a, the contiguous direction, a grid line along a at a time; those normal
-  // to d, a row along a at a time.
+  // The faces normal to a, the contiguous direction, a grid line along a at a time (the first
+  // pass: it sets R, the others add to it); those normal to d, a row along a at a time.
   void computeAlongLines(FlowBlock& b, int a, const std::array<std::vector<double>, 3>& unit);
   void computeAcrossRows(FlowBlock& b, int d, int a,
                          const std::array<std::vector<double>, 3>& unit);

@@ -226,6 +226,84 @@ void BM_Cell3DOver2D(benchmark::State& state) {
 }
 BENCHMARK(BM_Cell3DOver2D)->Unit(benchmark::kMillisecond);
 
+// The issue's own 3D cell: the shared 257 x 65 grid extruded straight in span, n_span cells of
+// 1/16 chord between two symmetry planes (i around the C, j the span, k from the wall), the same
+// flow as the 2D case. Its halo cells per cell are the 2D grid's, so the ratio to the 2D cell is
+// what a third direction costs, without the coarse wing's boundary share.
+std::unique_ptr<FlowSolver> extrudedNaca0012(std::size_t n_span) {
+  const auto plane = io::readPlot3d(test::kSharedNacaGrid).blocks[0];  // (2, 257, 65) points
+  mesh::StructuredBlock g;
+  g.name = "extruded";
+  const std::size_t n_around = plane.points[1], n_normal = plane.points[2];
+  g.resize(n_around, n_span + 1, n_normal);
+  for (std::size_t k = 0; k < n_normal; ++k)
+    for (std::size_t j = 0; j <= n_span; ++j)
+      for (std::size_t i = 0; i < n_around; ++i) {
+        const std::size_t m = g.index(i, j, k), p = plane.index(0, i, k);
+        g.x[m] = plane.x[p];
+        g.y[m] = double(j) / 16.0;
+        g.z[m] = plane.z[p];
+      }
+  std::vector<FlowBlock> blocks;
+  blocks.push_back(makeFlowBlock(g));
+  const FaceKinds kinds = {{"imin", BoundaryKind::FarField}, {"imax", BoundaryKind::FarField},
+                           {"jmin", BoundaryKind::Symmetry}, {"jmax", BoundaryKind::Symmetry},
+                           {"kmin", BoundaryKind::SlipWall}, {"kmax", BoundaryKind::FarField}};
+  auto solver = std::make_unique<FlowSolver>(std::move(blocks), std::vector<FaceKinds>{kinds},
+                                             test::fluxScheme("hllew"),
+                                             freestream(0.8, test::kNacaAlpha), Reconstruction{});
+  solver->initializeFreestream();
+  for (int it = 0; it < 200; ++it) solver->iterate(20.0, 1.0);  // as the 2D case
+  return solver;
+}
+
+// One iteration of the extruded grid alone (range: span cells), per cell: what a profile of the
+// 3D cell reads.
+void BM_ExtrudedIteration3D(benchmark::State& state) {
+  auto solver = extrudedNaca0012(std::size_t(state.range(0)));
+  for (auto _ : state) benchmark::DoNotOptimize(solver->iterate(100.0, 1.0));
+  state.SetItemsProcessed(state.iterations() * std::int64_t(solver->cells()));
+}
+BENCHMARK(BM_ExtrudedIteration3D)->Arg(8)->Unit(benchmark::kMillisecond);
+
+// A 2D cell out of the cache: the NACA 0012 on a generated 1025 x 257 C-grid (262144 cells, as
+// many as the extruded grid at 16 span cells; its fields no longer fit the caches the shared
+// grid's 16384 cells fit), the same flow, per cell per iteration. The extruded cell over this
+// one is what a third direction costs at the same memory traffic per cell.
+void BM_LargeSectionIteration(benchmark::State& state) {
+  mesh::NacaCGridSettings g;
+  g.points_around = 1025;
+  g.points_normal = 257;
+  g.points_wake = 161;
+  g.wall_spacing = 5e-4;
+  auto solver = test::generatedNaca(g, 0.8, test::kNacaAlpha);
+  for (int it = 0; it < 100; ++it) solver->iterate(20.0, 1.0);
+  for (auto _ : state) benchmark::DoNotOptimize(solver->iterate(100.0, 1.0));
+  state.SetItemsProcessed(state.iterations() * std::int64_t(solver->cells()));
+  state.counters["cells"] = double(solver->cells());
+}
+BENCHMARK(BM_LargeSectionIteration)->Unit(benchmark::kMillisecond);
+
+// An extruded cell (range: span cells, 8 -> 131072 cells, 32 -> 524288) per iteration over a cell
+// of the 2D case, interleaved: counter cell_3d_over_2d, the goal 1.4.
+void BM_ExtrudedCell3DOver2D(benchmark::State& state) {
+  auto extruded = extrudedNaca0012(std::size_t(state.range(0)));
+  auto section = naca0012();
+  double t3 = 0.0, t2 = 0.0;
+  for (auto _ : state) {
+    const double t0 = cpuSeconds();
+    benchmark::DoNotOptimize(extruded->iterate(100.0, 1.0));
+    const double t1 = cpuSeconds();
+    benchmark::DoNotOptimize(section->iterate(100.0, 1.0));
+    t2 += cpuSeconds() - t1;
+    t3 += t1 - t0;
+  }
+  state.counters["cells"] = double(extruded->cells());
+  state.counters["cell_3d_over_2d"] =
+      (t3 / double(extruded->cells())) / (t2 / double(section->cells()));
+}
+BENCHMARK(BM_ExtrudedCell3DOver2D)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
+
 // The wall time to a 10-order fall of the density residual from the free stream (M 0.8,
 // alpha 1.25 deg, the workflow's defaults: 4 levels, CFL 100 after a ramp from 5), V-cycles
 // (range 1) or W-cycles (range 2). One solution an iteration; the counter is the cycles it took.
