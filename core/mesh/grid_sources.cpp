@@ -10,6 +10,7 @@
 #include "io/plot3d_boundaries.hpp"
 #include "mesh/block_split.hpp"
 #include "mesh/flat_plate_grid.hpp"
+#include "mesh/metrics.hpp"
 #include "mesh/naca_c_grid.hpp"
 #include "mesh/section_table.hpp"
 #include "mesh/wing_c_h_grid.hpp"
@@ -353,6 +354,26 @@ GridSet buildGrid(const ParamSet& p, const GridRequest& r) {
       g.fail("generator", e.what());
     }
     out.scale(1.0 / c);
+    // Lines that leave the wall along its normals and bend onto lines ending evenly by index
+    // cross near the leading edge once the wall-normal direction has enough points there: the M6
+    // with 64 cells wall to far field (medium) and the SST stand-in near its crank folded at every
+    // orthogonal_wall_chords from 0.01 to 0.1 with far_field_follows_normals 0, at none with 0.5
+    // or 1. Such a grid is refused here, at the key, rather than by the flow solver.
+    if (w.orthogonal_wall_root_chords > 0.0) {
+      for (const auto& b : out.blocks) {
+        try {
+          (void)computeMetrics(b);
+        } catch (const Error& e) {
+          g.fail("orthogonal_wall_chords",
+                 std::string(e.what()) +
+                     (w.far_field_follow < 0.5
+                          ? "; lines that leave the wall along its normals cross when they end "
+                            "evenly on the far field: set far_field_follows_normals to 0.5 or "
+                            "more (or orthogonal_wall_chords to 0)"
+                          : "; a smaller orthogonal_wall_chords bends the lines sooner"));
+        }
+      }
+    }
     r.log->info(
         "grid: wing_c_h, level {}: {} x {} x {} points a block, {} block(s), first cell {:.3g} c",
         level, out.blocks.front().points[0], out.blocks.front().points[1],

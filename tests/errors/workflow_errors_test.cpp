@@ -55,11 +55,12 @@ INSTANTIATE_TEST_SUITE_P(
                       "duplicate_key", "unknown_plugin", "unknown_section", "many_errors",
                       "harmonic_k_and_omega", "missing_section", "bad_case_name",
                       "mode_file_missing", "geometry_errors", "wing_grid_without_geometry",
-                      "grid_key_of_another_generator", "cgns_missing", "output_too_large",
-                      "nastran_without_bulk_data", "plate_without_geometry", "compare_with_twice",
-                      "compare_with_bad_label", "strip_supersonic", "sweep_also_bad",
-                      "sweep_monitor_bad", "cp_range_reversed", "parallel_threads_zero",
-                      "reference_tunnel_and_altitude", "reference_tunnel_half"),
+                      "wing_grid_orthogonal_lines_cross", "grid_key_of_another_generator",
+                      "cgns_missing", "output_too_large", "nastran_without_bulk_data",
+                      "plate_without_geometry", "compare_with_twice", "compare_with_bad_label",
+                      "strip_supersonic", "sweep_also_bad", "sweep_monitor_bad",
+                      "cp_range_reversed", "parallel_threads_zero", "reference_tunnel_and_altitude",
+                      "reference_tunnel_half"),
     [](const auto& info) { return test::gtestName(info.param); });
 
 }  // namespace
