@@ -1,13 +1,21 @@
 # ONERA M6 wing, AGARD AR-138 run 2308 (M 0.8395, alpha 3.06 deg, Re 11.72e6 on the mean
 # aerodynamic chord), thin-layer Navier-Stokes with Baldwin-Lomax (the paper's model), fully
 # turbulent, LU-SGS implicit along the wall-normal lines, on the generated C-H grid (as
-# onera_m6_euler.yaml, with the first cell from y+ and the lines leaving the wall along its
-# normal). The reference altitude is the ISA one that gives the tunnel's Reynolds number.
+# onera_m6_euler.yaml, with the first cell from y+, twice the cells wall to far field and the
+# lines leaving the wall along its normal). The reference altitude is the ISA one that gives the
+# tunnel's Reynolds number.
 #
 #   gustwb run workflows/onera_m6_tlns.yaml
 #
-# Not yet validated against the measured taps (the 3D issue's closing note says how far it
-# got); CI runs its coarse level for a few hundred cycles.
+# Medium level (160 x 64 x 48 cells, 491520; 600 W-cycles, 10.5 minutes here): CL 0.2694,
+# CD 0.01888; the upper surface's shock within 0.2-1.0 % chord of the measured one at eta
+# 0.20-0.90, Cp within an RMS of 0.033-0.090 of the taps (Euler on its medium grid: 1.7-3.9 % and
+# 0.105-0.129). With 32 cells wall to far field (the Euler grid's count) the cells off the wall
+# at the leading edge were 0.005-0.05 c: the curl of the velocity there, a discretisation error
+# of the strong irrotational gradient round the leading edge, made Baldwin-Lomax's F = y |omega|
+# largest 0.03 c out, its eddy viscosity 8000 times the laminar one over the whole layer, and the
+# suction peaks went (CL 0.241, CD 0.0313, shocks 9-14 % chord aft outboard). CI runs the coarse
+# level for a few hundred cycles.
 case: onera_m6_tlns
 reference:
   mach: 0.8395
@@ -32,7 +40,9 @@ aerodynamics:
     level: medium
     wall_y_plus: 1                 # the fine level's first cell (medium y+ 2, coarse 4)
     wake_spacing_ratio: 1000
+    cells_normal: 32               # at the coarse level: 64 wall to far field at the medium one
     orthogonal_wall_chords: 0.05
+    far_field_follows_normals: 0.5 # at 0 the lines bent off the normals cross (the grid folds)
   flux:
     plugin: hllew
   viscous:

@@ -16,6 +16,7 @@
 #include "gustwb/error.hpp"
 #include "mesh/block_split.hpp"
 #include "mesh/grid_quality.hpp"
+#include "mesh/metrics.hpp"
 #include "mesh/wing_c_h_grid.hpp"
 
 namespace gustwb::mesh {
@@ -178,6 +179,29 @@ TEST(WingCHGrid, ViscousGridsWithLinesLeavingTheWallAlongItsNormalAreValidToo) {
       for (auto& st : g.wing.stations)
         st.section_file = std::string(GUSTWB_SOURCE_DIR) + "/share/airfoils/onera_m6.dat";
       const GridSet grid = wingCHGrid(g, s);
+      std::vector<flow::FlowBlock> blocks;
+      EXPECT_NO_THROW(boundariesOf(grid, blocks));
+    }
+}
+
+// With 64 cells wall to far field (the M6 thin-layer workflow's medium count) lines that leave
+// the wall along its normals fold the cells near the leading edge when they end evenly on the far
+// field (at 0 the 30 deg wing folds; wing_c_h refuses such a grid at the key); ending half-way
+// towards where the normals point, every sweep and thickness gives a valid grid.
+TEST(WingCHGrid, ManyCellsNormalWithOrthogonalLinesNeedTheirEndsToFollowTheNormals) {
+  WingGridSettings s;
+  s.level = 0;
+  s.cells_normal = 64;
+  s.wall_spacing_fine = 2.5e-6;
+  s.orthogonal_wall_root_chords = 0.05;
+  s.wake_spacing_ratio = 1000.0;
+  AircraftGeometry m6 = taperedWing(30.0, 0.1, SectionShape::Naca4);
+  EXPECT_THROW(computeMetrics(wingCHGrid(m6, s).blocks.front()), Error);
+  s.far_field_follow = 0.5;
+  for (double sweep : {0.0, 30.0, 70.0})
+    for (double t : {0.03, 0.12}) {
+      SCOPED_TRACE(::testing::Message() << "sweep " << sweep << " deg, t/c " << t);
+      const GridSet grid = wingCHGrid(taperedWing(sweep, t, SectionShape::Naca4), s);
       std::vector<flow::FlowBlock> blocks;
       EXPECT_NO_THROW(boundariesOf(grid, blocks));
     }
