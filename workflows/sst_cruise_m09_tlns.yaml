@@ -7,8 +7,11 @@
 #
 #   gustwb run workflows/sst_cruise_m09_tlns.yaml
 #
-# The grid lines leave the wall straight (orthogonal_wall_chords 0, the wing_c_h default): the
-# lines bent onto the wall normal over 0.02-0.1 c fold the medium level's cells at the crank.
+# The grid lines leave the wall along its normal for 0.05 c and end half-way towards where the
+# normals point (with their ends evenly on the far field, the lines bent off the normals folded
+# the medium level's cells at the crank). With straight wall lines the medium wing's CD over its
+# Euler value was 0.0100, 2.7 times a turbulent flat plate's 0.0037; along the normals it is
+# 0.0040 (docs/sst_results.md).
 # The Euler cruise (sst_cruise_m09.yaml) is the documented cheaper start of the gust cases
 # (docs/sst_results.md gives both).
 case: sst_cruise_m09_tlns
@@ -44,6 +47,8 @@ aerodynamics:
     # the far field: twice the default cells in the wake and 1.5 times wall to far field.
     cells_wake: 16
     cells_normal: 24
+    orthogonal_wall_chords: 0.05
+    far_field_follows_normals: 0.5
   flux:
     plugin: hllew
   viscous:
