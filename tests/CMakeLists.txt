@@ -592,9 +592,9 @@ endforeach()
 # thin layer is the wing's (its wall cells the thinnest), the body across it a no-slip wall
 # without stress. Before, the body's face, found last, was taken for the block's viscous
 # direction and the run diverged (residual 6.4 to 54 at CFL 10, CD 0.14). With the wall lines
-# along the normals (orthogonal_wall_chords 0.05, far_field_follows_normals 0.5): 3.77 orders, CL 0.1113 (wing 0.0928,
-# body 0.0185), CD 0.01727 (wing 0.00846, body 0.00882); with straight lines the wing's CD was
-# 0.0142.
+# along the normals (orthogonal_wall_chords 0.05, far_field_follows_normals 0.5): 3.77 orders,
+# CL 0.1113 (wing 0.0928, body 0.0185), CD 0.01727 (wing 0.00846, body 0.00882); with straight
+# lines the wing's CD was 0.0142.
 set_tests_properties(workflow.run.sst_cruise_m09_tlns.coarse PROPERTIES
   PASS_REGULAR_EXPRESSION
     "residual fell [3-9][.][0-9][0-9] orders; CL = 0[.]1[01][0-9][0-9], CD = 0[.]0[12][0-9]+,[^\n]*\n[^\n]*wing: CL = 0[.]09[0-9][0-9], CD = 0[.]00[7-9][0-9]+,[^\n]*\n[^\n]*body: CL = 0[.]01[0-9][0-9], CD = 0[.]00[5-9][0-9]+,"
