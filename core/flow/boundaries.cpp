@@ -52,10 +52,17 @@ void setPrimitive(FlowBlock& b, long n, const std::array<double, 5>& w) {
 //
 // On a moving face (normal speed v_f, grid motion less gust) the invariants are those of the
 // velocity relative to the face, so a uniform flow stays uniform whatever the face does.
-// s_inf = p / rho^gamma of the outside state, which the caller computes once where it is the
-// freestream's.
+//
+// The density from the entropy of the side the flow comes from, rho = (a^2 / (g s))^(1/(g-1)) with
+// s = p_side / rho_side^g, is rho = rho_side (a^2 / a_side^2)^(1/(g-1)): one power a face, and for
+// air (g = 1.4, 1/(g-1) = 5/2) x^(5/2) = x^2 sqrt(x), none.
+double isentropicDensityRatio(double a2_ratio, double g) {
+  if (g == 1.4) return a2_ratio * a2_ratio * std::sqrt(a2_ratio);
+  return std::pow(a2_ratio, 1.0 / (g - 1.0));
+}
+
 std::array<double, 5> farField(const std::array<double, 5>& w, const Eigen::Vector3d& n, double v_f,
-                               const Freestream& inf, double s_inf) {
+                               const Freestream& inf) {
   const double g = inf.gamma;
   const double a_i = std::sqrt(g * w[4] / w[0]), a_o = std::sqrt(g * inf.p / inf.rho);
   const double vn_i = w[1] * n.x() + w[2] * n.y() + w[3] * n.z() - v_f;
@@ -67,8 +74,8 @@ std::array<double, 5> farField(const std::array<double, 5>& w, const Eigen::Vect
   const double vn = 0.5 * (r_plus + r_minus);
   const double a = 0.25 * (g - 1.0) * (r_plus - r_minus);
   const bool out = vn > 0.0;
-  const double s = out ? w[4] / std::pow(w[0], g) : s_inf;
-  const double rho = std::pow(a * a / (g * s), 1.0 / (g - 1.0));
+  const double rho = out ? w[0] * isentropicDensityRatio(a * a / (a_i * a_i), g)
+                         : inf.rho * isentropicDensityRatio(a * a / (a_o * a_o), g);
   const Eigen::Vector3d u_side =
       out ? Eigen::Vector3d(w[1], w[2], w[3]) : Eigen::Vector3d(inf.u, inf.v, inf.w);
   const double vn_side = u_side.dot(n);
@@ -313,7 +320,6 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
           std::copy(w.begin(), w.end(), out);
         },
         kVars, received);
-  const double s_inf = inf.p / std::pow(inf.rho, inf.gamma);  // the far field's entropy
   threads.forEach(blocks.size(), [&](std::size_t bi, int) {
     FlowBlock& b = blocks[bi];
     for (const FaceBoundary& fb : faces_[bi]) {
@@ -331,7 +337,7 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
           const long m_1 = b.index(first[0], first[1], first[2]);
           // The face's outward area vector S, unit normal n and normal speed v_f = +-G / |S|.
           const auto at = faceIndex(b, fb.face, a, c);
-          Eigen::Vector3d S, n;
+          Eigen::Vector3d S = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
           double v_f = 0.0;
           if (kind == BoundaryKind::SlipWall || kind == BoundaryKind::Symmetry ||
               kind == BoundaryKind::FarField) {
@@ -346,12 +352,10 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
           if (kind != BoundaryKind::SlipWall && kind != BoundaryKind::Symmetry) {
             std::array<double, 5> w = primitive(b, m_1);
             if (kind == BoundaryKind::FarField) {
-              if (inf.vortex.on) {
-                const Freestream o = farFieldState(inf, boundaryFaceCentre(b, fb.face, a, c));
-                w = farField(w, n, v_f, o, o.p / std::pow(o.rho, o.gamma));
-              } else {
-                w = farField(w, n, v_f, inf, s_inf);
-              }
+              // The outside state: the freestream, or with the far-field vortex its own state.
+              w = farField(
+                  w, n, v_f,
+                  inf.vortex.on ? farFieldState(inf, boundaryFaceCentre(b, fb.face, a, c)) : inf);
             } else if (kind == BoundaryKind::Outflow) {
               const double speed2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
               if (speed2 < inf.gamma * w[4] / w[0]) w[4] = inf.p;  // subsonic: p from outside
