@@ -207,22 +207,35 @@ void BM_MultigridCycleInIterations(benchmark::State& state) {
 }
 BENCHMARK(BM_MultigridCycleInIterations)->Unit(benchmark::kMillisecond);
 
-// A cell of the 3D ONERA M6 wing (coarse, 30720 cells) per iteration over a cell of the 2D NACA
-// 0012 (16384 cells): counter cell_3d_over_2d, goal 1.4.
+// A 3D cell per iteration over a 2D cell (the NACA 0012 on the shared grid), the two iterations
+// interleaved: counter cell_3d_over_2d. The 2D iteration right after the 3D one finds its fields
+// out of the caches the 3D one filled; a second 2D iteration at once finds them in:
+// cell_3d_over_warm_2d is the 3D cell over that one.
+void reportCell3DOver2D(benchmark::State& state, FlowSolver& solid, double cfl,
+                        FlowSolver& section) {
+  double t3 = 0.0, t2 = 0.0, t2_warm = 0.0;
+  for (auto _ : state) {
+    const double t0 = cpuSeconds();
+    benchmark::DoNotOptimize(solid.iterate(cfl, 1.0));
+    const double t1 = cpuSeconds();
+    benchmark::DoNotOptimize(section.iterate(100.0, 1.0));
+    const double t2_ = cpuSeconds();
+    benchmark::DoNotOptimize(section.iterate(100.0, 1.0));
+    t2_warm += cpuSeconds() - t2_;
+    t2 += t2_ - t1;
+    t3 += t1 - t0;
+  }
+  const double per_3d = t3 / double(solid.cells());
+  state.counters["cells"] = double(solid.cells());
+  state.counters["cell_3d_over_2d"] = per_3d / (t2 / double(section.cells()));
+  state.counters["cell_3d_over_warm_2d"] = per_3d / (t2_warm / double(section.cells()));
+}
+
+// A cell of the 3D ONERA M6 wing (coarse, 30720 cells): goal 1.4.
 void BM_Cell3DOver2D(benchmark::State& state) {
   auto wing = onerM6(0);
   auto section = naca0012();
-  double t3 = 0.0, t2 = 0.0;
-  for (auto _ : state) {
-    const double t0 = cpuSeconds();
-    benchmark::DoNotOptimize(wing->iterate(50.0, 1.0));
-    const double t1 = cpuSeconds();
-    benchmark::DoNotOptimize(section->iterate(100.0, 1.0));
-    t2 += cpuSeconds() - t1;
-    t3 += t1 - t0;
-  }
-  state.counters["cell_3d_over_2d"] =
-      (t3 / double(wing->cells())) / (t2 / double(section->cells()));
+  reportCell3DOver2D(state, *wing, 50.0, *section);
 }
 BENCHMARK(BM_Cell3DOver2D)->Unit(benchmark::kMillisecond);
 
@@ -284,23 +297,12 @@ void BM_LargeSectionIteration(benchmark::State& state) {
 }
 BENCHMARK(BM_LargeSectionIteration)->Unit(benchmark::kMillisecond);
 
-// An extruded cell (range: span cells, 8 -> 131072 cells, 32 -> 524288) per iteration over a cell
-// of the 2D case, interleaved: counter cell_3d_over_2d, the goal 1.4.
+// An extruded cell (range: span cells, 8 -> 131072 cells, 32 -> 524288) over a 2D cell: the
+// issue's goal 1.4.
 void BM_ExtrudedCell3DOver2D(benchmark::State& state) {
   auto extruded = extrudedNaca0012(std::size_t(state.range(0)));
   auto section = naca0012();
-  double t3 = 0.0, t2 = 0.0;
-  for (auto _ : state) {
-    const double t0 = cpuSeconds();
-    benchmark::DoNotOptimize(extruded->iterate(100.0, 1.0));
-    const double t1 = cpuSeconds();
-    benchmark::DoNotOptimize(section->iterate(100.0, 1.0));
-    t2 += cpuSeconds() - t1;
-    t3 += t1 - t0;
-  }
-  state.counters["cells"] = double(extruded->cells());
-  state.counters["cell_3d_over_2d"] =
-      (t3 / double(extruded->cells())) / (t2 / double(section->cells()));
+  reportCell3DOver2D(state, *extruded, 100.0, *section);
 }
 BENCHMARK(BM_ExtrudedCell3DOver2D)->Arg(8)->Arg(32)->Unit(benchmark::kMillisecond);
 
