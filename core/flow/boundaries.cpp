@@ -329,8 +329,15 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
       const double* G = b.grid_flux[std::size_t(d)].empty() ? nullptr : b.grid_flux[d].data();
       // Inward from the face: the cells of layer l are m_1 + (l - 1) step, the halos' m_1 - l step.
       const long step = lower ? b.stride[d] : -b.stride[d];
-      for (long c = 0; c < fb.extent[1]; ++c)
-        for (long a = 0; a < fb.extent[0]; ++a) {
+      // The face cells with the direction contiguous in memory innermost (a j-face's cells run
+      // (k, i), and k innermost strode a plane from one to the next); each face cell's halo
+      // cells are its own, so their order is free.
+      const bool c_inner = tangential(d)[1] == b.contiguous();
+      const long n_outer = c_inner ? fb.extent[0] : fb.extent[1];
+      const long n_inner = c_inner ? fb.extent[1] : fb.extent[0];
+      for (long o = 0; o < n_outer; ++o)
+        for (long q = 0; q < n_inner; ++q) {
+          const long a = c_inner ? o : q, c = c_inner ? q : o;
           const BoundaryKind kind = fb.kind[std::size_t(a + fb.extent[0] * c)];
           if (kind == BoundaryKind::Interface || kind == BoundaryKind::Thin) continue;
           const auto first = faceCell(b, fb.face, a, c, 1);
