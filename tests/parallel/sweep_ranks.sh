@@ -46,11 +46,14 @@ for _ in $(seq 1 2400); do
 done
 kill -TERM "$pid"
 timeout 120 tail --pid="$pid" -f /dev/null || { echo "mpirun did not stop after SIGTERM"; exit 1; }
-grep -q "the sweep stopped in confirmation 2" "$work/stopped.log" ||
-  { echo "the sweep did not stop in confirmation 2"; cat "$work/stopped.log"; exit 1; }
+# A confirmation takes under 2 s here: on a busy machine the signal can land in the third one
+# (the second finished meanwhile), which tests the same thing.
+stopped_in=$(grep -o "the sweep stopped in confirmation [0-9]*" "$work/stopped.log" | grep -o "[0-9]*$")
+[ -n "$stopped_in" ] && [ "$stopped_in" -ge 2 ] ||
+  { echo "the sweep did not stop in confirmation 2 or 3"; cat "$work/stopped.log"; exit 1; }
 timeout 600 mpirun --oversubscribe -np 3 "$gustwb" run "$workflow" --resume "$work/stopped" \
   "${set[@]}" > "$work/resumed.log" 2>&1 || { echo "resuming at 3 ranks failed"; cat "$work/resumed.log"; exit 1; }
-grep -q "resuming from checkpoint step" "$work/stopped/confirm_2/gustwb.log" ||
-  { echo "confirmation 2 was not resumed from its checkpoint"; cat "$work/stopped/confirm_2/gustwb.log"; exit 1; }
+grep -q "resuming from checkpoint step" "$work/stopped/confirm_$stopped_in/gustwb.log" ||
+  { echo "confirmation $stopped_in was not resumed from its checkpoint"; cat "$work/stopped/confirm_$stopped_in/gustwb.log"; exit 1; }
 same "$work/stopped"
-echo "a sweep at 2 ranks, and one stopped at 2 and resumed at 3, give the serial sweep's tables and histories"
+echo "a sweep at 2 ranks, and one stopped at 2 and resumed at 3, give the serial sweep's tables and histories (stopped in confirmation $stopped_in)"
