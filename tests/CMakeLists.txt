@@ -712,6 +712,14 @@ same_bits_test(sst_cruise_m09 ${PROJECT_SOURCE_DIR}/workflows/sst_cruise_m09.yam
                --set aerodynamics.grid.level=coarse --set aerodynamics.multigrid_levels=3
                --set aerodynamics.steady_iterations=30 --set aerodynamics.grid.max_block_cells=8000
                --set output.images=false)
+# A cruise the run did not compute, under mpirun: from its cruise.flow at 3 ranks, and from its
+# checkpoint written at 2 ranks and resumed at 3 (the wing gust case in 8 blocks, 11 s).
+add_test(NAME parallel.cruise_paths.wing_gust_3d
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/cruise_paths.sh $<TARGET_FILE:gustwb>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/coupled/wing_gust_3d.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/cruise_paths --set aerodynamics.grid.max_block_cells=4000)
+set_tests_properties(parallel.cruise_paths.wing_gust_3d PROPERTIES
+  PASS_REGULAR_EXPRESSION "a cruise from its file at 3 ranks, and from its checkpoint at 2 resumed at 3 \\([0-9]+ steps\\), give the serial histories")
 # A sweep under mpirun (the quasi-steady search, the flow solver's confirmation in 4 blocks): the
 # serial sweep's tables and histories at 2 ranks, and stopped at 2 and resumed at 3 (25 s).
 add_test(NAME parallel.sweep_ranks.naca0012_cs25_sweep

@@ -339,8 +339,21 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
     if (named_wing)
       wing_walls_ = [wing_face](std::size_t b, int f) { return wing_face[b][std::size_t(f)]; };
   }
+  // Under mpirun the blocks are spread over the ranks by their cells (parallel/ranks.hpp), each
+  // rank's over its threads; a rank makes the flow arrays of its own blocks only.
+  const parallel::Ranks& ranks = parallel::Ranks::world();
+  std::vector<int> owner;
+  if (ranks.distributed()) {
+    std::vector<std::size_t> cells;
+    for (const auto& b : grid.blocks)  // as FlowSolver::blockCells counts them
+      cells.push_back((b.points[0] - 1) * (b.points[1] - 1) * (b.points[2] - 1));
+    owner = parallel::balanceBlocks(cells, ranks.size());
+  }
   std::vector<flow::FlowBlock> blocks;
-  for (const auto& b : grid.blocks) blocks.push_back(flow::makeFlowBlock(b));
+  for (std::size_t bi = 0; bi < grid.blocks.size(); ++bi)
+    blocks.push_back(flow::makeFlowBlock(grid.blocks[bi], owner.empty() || owner[bi] == ranks.rank()
+                                                              ? flow::BlockStorage::Full
+                                                              : flow::BlockStorage::GridOnly));
   {
     // The grid-quality report, in the log and the run directory (mesh/grid_quality.hpp).
     std::vector<std::array<bool, 3>> thin;
@@ -418,9 +431,7 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   steady_.multigrid_start = p.integer("multigrid_start");
   steady_.freeze_eddy_viscosity = p.integer("freeze_eddy_viscosity");
   solver_->setImplicitLines(p.string("implicit_lines") == "wall_normal");
-  // Under mpirun the blocks are spread over the ranks (parallel/ranks.hpp), each rank's over its
-  // threads.
-  solver_->setParallel(context.threads, parallel::Ranks::world());
+  solver_->setParallel(context.threads, ranks, owner);
   pseudo_cfl_ = p.real("subiteration_cfl");
   frozen_flow_ = p.boolean("frozen_flow");
   if (p.has("initial_solution")) {
@@ -774,7 +785,7 @@ void CfdModel::initialize() {
   }
   holdCruiseCirculation();
   solver_->gatherState();  // the cruise's files (rank 0's) read every block
-  if (!context_.output_dir.empty())
+  if (!context_.output_dir.empty() && solver_->threads().ranks().rank() == 0)
     io::writeFlowSolution(context_.output_dir / "cruise.flow", solver_->blocks(), flowCondition());
   finishCruise();
 }
@@ -991,6 +1002,9 @@ void CfdModel::writeSpanLoads() const {
   writeMeasuredCp(section_eta_);
   std::ofstream cuts(context_.output_dir / "sections.csv");
   cuts << "eta,y [m],x/c,z/c,Cp,side\n";
+  // The cuts read every block's state: rank 0's, once gathered (the other ranks write their
+  // files into a folder of their own that nobody reads: core/app/commands.cpp).
+  if (solver_->threads().ranks().rank() != 0) return;
   for (double eta : section_eta_) {
     const double y = eta * wing_->tipY();  // [m]
     const geometry::LocalChord lc = wing_->chordAt(y);
@@ -1160,12 +1174,14 @@ void CfdModel::restoreState(const std::string& bytes) {
   } else {
     if (in.get<std::uint64_t>() != solver_->blocks().size()) in.fail("another number of blocks");
     for (auto& b : solver_->blocks()) {
+      // Another rank's block: read past it (its owner keeps it).
+      const bool held = b.holdsState();
       for (auto& v : b.Q.v) {
         std::vector<double> x = in.getDoubles();
-        if (x.size() != v.size()) in.fail("a flow array of another size (another grid)");
-        v = std::move(x);
+        if (x.size() != b.size()) in.fail("a flow array of another size (another grid)");
+        if (held) v = std::move(x);
       }
-      flow::primitiveFromConserved(b, reference_.gamma);
+      if (held) flow::primitiveFromConserved(b, reference_.gamma);
     }
   }
   if (!in.done()) in.fail("data after the flow state");

@@ -22,7 +22,7 @@ bool isExtrusion(const mesh::BlockMetrics& metrics, int d) {
   return true;
 }
 
-FlowBlock makeFlowBlock(const mesh::StructuredBlock& grid) {
+FlowBlock makeFlowBlock(const mesh::StructuredBlock& grid, BlockStorage storage) {
   FlowBlock b;
   b.name = grid.name;
   b.grid = grid;
@@ -41,9 +41,38 @@ FlowBlock makeFlowBlock(const mesh::StructuredBlock& grid) {
   }
   b.stride = {1, b.cells[0] + 2 * b.halo[0],
               (b.cells[0] + 2 * b.halo[0]) * (b.cells[1] + 2 * b.halo[1])};
-  for (Field* f : {&b.W, &b.Q, &b.R, &b.dQ}) f->resize(b.size());
-  b.diagonal.assign(b.size(), 0.0);
+  setStorage(b, storage);
   return b;
+}
+
+namespace {
+
+// Empties v and gives its memory back (clear() alone keeps the capacity).
+template <class T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
+
+void release(Field& f) {
+  for (auto& c : f.v) release(c);
+}
+
+}  // namespace
+
+void setStorage(FlowBlock& b, BlockStorage storage) {
+  if (storage == BlockStorage::Full) {
+    for (Field* f : {&b.W, &b.Q, &b.R, &b.dQ})
+      if (f->v[0].size() != b.size()) f->resize(b.size());
+    if (b.diagonal.size() != b.size()) b.diagonal.assign(b.size(), 0.0);
+    return;
+  }
+  for (Field* f : {&b.W, &b.Q, &b.R, &b.dQ, &b.P, &b.time_source}) release(*f);
+  release(b.diagonal);
+  release(b.mu_t);
+  for (auto& l : b.viscous_lambda) release(l);
+  for (auto& g : b.grid_flux) release(g);
+  release(b.gust_flux_sum);
+  release(b.time_diagonal);
 }
 
 void zeroHalos(const FlowBlock& b, std::vector<double>& field) {

@@ -80,6 +80,10 @@ struct FlowBlock {
   std::vector<double> time_diagonal;
   Field time_source;
 
+  // Whether this rank holds the block's flow arrays (BlockStorage below): false for a block that
+  // another rank owns, whose state this rank has not been sent.
+  bool holdsState() const { return !Q.v[0].empty(); }
+
   long index(long i, long j, long k) const {
     return (i + halo[0]) + stride[1] * (j + halo[1]) + stride[2] * (k + halo[2]);
   }
@@ -123,9 +127,24 @@ void forEachLine(const FlowBlock& b, Line&& line, bool reversed = false) {
 // contiguous direction two at each end of a line.
 void zeroHalos(const FlowBlock& b, std::vector<double>& field);
 
-// Sets up the block from its grid: metrics, strides, storage, and the thin directions (a
-// direction one cell thick must be an extrusion: its two faces equal and opposite).
-FlowBlock makeFlowBlock(const mesh::StructuredBlock& grid);
+// What a rank holds of a block (DESIGN.md, Parallel). Its owner: the state and the work arrays
+// (W, Q, R, dQ, the LU-SGS diagonal). Every other rank: its grid and metrics only (for the
+// interfaces, the implicit lines and the wall faces' geometry), no flow arrays at all, about
+// 170 bytes a cell (halos counted) that a rank of an N-rank run no longer holds for the (N - 1)
+// / N of the grid it does not own. Rank 0 is sent the others' Q and W when it writes the whole
+// field (FlowSolver::gatherState).
+enum class BlockStorage { Full, GridOnly };
+
+// Sets up the block from its grid: metrics, strides, the thin directions (a direction one cell
+// thick must be an extrusion: its two faces equal and opposite), and the flow arrays of
+// `storage`.
+FlowBlock makeFlowBlock(const mesh::StructuredBlock& grid,
+                        BlockStorage storage = BlockStorage::Full);
+
+// Gives the block the flow arrays of `storage`: Full allocates the missing ones (zero), GridOnly
+// releases every cell array of the flow (the state, the work arrays, the multigrid forcing, the
+// eddy viscosity, the unsteady terms), so that their memory goes back.
+void setStorage(FlowBlock& b, BlockStorage storage);
 
 // A block one cell thick in d is an extrusion when its two d-faces are equal (the same area
 // vectors, to 1e-12 relative): then no flux crosses them.

@@ -67,10 +67,13 @@ Multigrid::Multigrid(FlowSolver& finest, int levels, double damping, int cycle_i
     std::vector<FlowBlock> blocks;
     for (std::size_t bi = 0; bi < above->blocks().size(); ++bi) {
       const FlowBlock& b = above->blocks()[bi];
-      FlowBlock c = makeFlowBlock(coarsen(b.grid, b.thin));
+      // Another rank's block: its grid and metrics only (flow/flow_block.hpp, BlockStorage).
+      const bool mine = finest.threads().owns(bi);
+      FlowBlock c = makeFlowBlock(coarsen(b.grid, b.thin),
+                                  mine ? BlockStorage::Full : BlockStorage::GridOnly);
       // A coarse level's errors (a diverged cell) name the level (the finest is level 1).
       c.name = fmt::format("{} (multigrid level {})", finest.blocks()[bi].name, l + 1);
-      c.P.resize(c.size());
+      if (mine) c.P.resize(c.size());
       blocks.push_back(std::move(c));
     }
     std::vector<FaceKinds> kinds;

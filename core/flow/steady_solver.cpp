@@ -3,6 +3,7 @@
 #include "mesh/metrics.hpp"
 
 #include "flow/multigrid.hpp"
+#include "gustwb/error.hpp"
 
 #include <cmath>
 #include <limits>
@@ -24,6 +25,9 @@ FlowSolver::FlowSolver(std::vector<FlowBlock> blocks, const std::vector<FaceKind
 
 void FlowSolver::setParallel(int threads, const parallel::Ranks& ranks, std::vector<int> owner) {
   threads_ = parallel::BlockThreads(blockCells(), threads, ranks, std::move(owner));
+  // A rank holds the flow arrays of its own blocks only (flow/flow_block.hpp, BlockStorage).
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi)
+    setStorage(blocks_[bi], threads_.owns(bi) ? BlockStorage::Full : BlockStorage::GridOnly);
   boundaries_.distribute(threads_);
   const auto slots = std::size_t(threads_.threads());
   auto perSlot = [slots](auto& scratch) {
@@ -159,6 +163,7 @@ std::size_t FlowSolver::cells() const {
 void FlowSolver::initializeFreestream() {
   const Freestream& f = freestream_;
   for (FlowBlock& b : blocks_) {
+    if (!b.holdsState()) continue;  // another rank's
     const double w[5] = {f.rho, f.u, f.v, f.w, f.p};
     for (int v = 0; v < kVars; ++v) std::fill(b.W.v[v].begin(), b.W.v[v].end(), w[v]);
     conservedFromPrimitive(b, f.gamma);
@@ -268,9 +273,10 @@ void FlowSolver::gatherState() {
     FlowBlock& b = blocks_[bi];
     const std::size_t n = b.size();
     const double* in = data[bi].data();
+    // Rank 0 holds no flow arrays of another rank's block until the first gather (BlockStorage).
     for (Field* f : {&b.Q, &b.W})
       for (auto& v : f->v) {
-        std::copy_n(in, n, v.begin());
+        v.assign(in, in + n);
         in += n;
       }
     if (mu_t) b.mu_t.assign(in, in + n);
@@ -293,6 +299,8 @@ double FlowSolver::iterate(double cfl, double omega) {
 }
 
 void FlowSolver::stepExplicit(double dt) {
+  if (threads_.ranks().distributed())
+    throw Error("the explicit step is for one process: its blocks are not distributed");
   const double g = freestream_.gamma;
   for (int stage = 0; stage < 2; ++stage) {
     boundaries_.apply(blocks_, freestream_);
@@ -319,6 +327,8 @@ void FlowSolver::stepExplicit(double dt) {
 }
 
 double FlowSolver::explicitTimeStep(double cfl) {
+  if (threads_.ranks().distributed())
+    throw Error("the explicit time step is for one process: its blocks are not distributed");
   boundaries_.apply(blocks_, freestream_);
   double dt = std::numeric_limits<double>::infinity();
   const double g = freestream_.gamma;

@@ -90,13 +90,15 @@ class FlowSolver {
   // (parallel/block_threads.hpp): every part of an iteration runs on the blocks' owners only, a
   // block a thread, every block's scratch its thread's own; the halos between ranks go by
   // message, the norms are summed in block order. The same bits at any rank and thread count.
+  // A rank keeps the flow arrays of its own blocks only: the others' are released (their grids
+  // and metrics stay; flow/flow_block.hpp, BlockStorage).
   // owner: the rank of each block (empty: balanced by cells). Collective: every rank calls it.
   void setParallel(int threads, const parallel::Ranks& ranks = parallel::Ranks::single(),
                    std::vector<int> owner = {});
   void setThreads(int threads) { setParallel(threads, threads_.ranks(), threads_.owner()); }
   // Every block's state (Q, W, mu_t) from its owner to rank 0, for what rank 0 writes of the
-  // whole field (the cruise's files, a steady checkpoint); the other ranks keep their own.
-  // Collective; nothing on one rank.
+  // whole field (the cruise's files, a steady checkpoint), which holds their Q and W from then
+  // on; the other ranks keep their own. Collective; nothing on one rank.
   void gatherState();
   const parallel::BlockThreads& threads() const { return threads_; }
   // The eddy viscosity of a turbulence model (after setViscous; the model outlives the solver),

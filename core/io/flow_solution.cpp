@@ -81,6 +81,12 @@ Loaded load(const std::filesystem::path& file, const std::vector<flow::FlowBlock
 
 void writeFlowSolution(const std::filesystem::path& file,
                        const std::vector<flow::FlowBlock>& blocks, const FlowCondition& condition) {
+  for (const auto& b : blocks)
+    if (!b.holdsState())
+      throw Error(
+          fmt::format("{}: block '{}' is another rank's and its state was not gathered: "
+                      "the whole field is rank 0's to write, after gatherState",
+                      file.string(), b.name));
   ByteWriter out;
   for (char c : kMagic) out.put<char>(c);
   out.put<double>(condition.mach);
@@ -109,14 +115,18 @@ void readFlowSolution(const std::filesystem::path& file, std::vector<flow::FlowB
   const std::string name = file.string();
   const Loaded in = load(file, blocks);
   ByteReader get(std::string_view(in.bytes).substr(in.data), name);
+  // A block whose flow arrays this rank does not hold (another rank's: flow/flow_block.hpp) is
+  // read past; its owner takes it and checks it below.
   for (auto& b : blocks)
     for (int v = 0; v < flow::kVars; ++v)
       for (long k = 0; k < b.cells[2]; ++k)
         for (long j = 0; j < b.cells[1]; ++j)
           for (long i = 0; i < b.cells[0]; ++i) {
-            b.Q.v[v][std::size_t(b.index(i, j, k))] = get.get<double>();
+            const double q = get.get<double>();
+            if (b.holdsState()) b.Q.v[v][std::size_t(b.index(i, j, k))] = q;
           }
   for (auto& b : blocks) {
+    if (!b.holdsState()) continue;
     for (long k = 0; k < b.cells[2]; ++k)
       for (long j = 0; j < b.cells[1]; ++j)
         for (long i = 0; i < b.cells[0]; ++i) {

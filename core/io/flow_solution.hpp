@@ -27,11 +27,15 @@ struct FlowCondition {
   double reynolds = 0.0;  // per reference chord; 0: inviscid
 };
 
+// Every block's state: under mpirun rank 0's to write, after FlowSolver::gatherState (a block
+// whose state this rank does not hold is refused).
 void writeFlowSolution(const std::filesystem::path& file,
                        const std::vector<flow::FlowBlock>& blocks, const FlowCondition& condition);
 
-// Sets Q of the interior cells (and W from it); throws gustwb::Error naming the file and what is
-// wrong (not this format, another grid's block count or cell counts, truncated, corrupt).
+// Sets Q of the interior cells (and W from it) of the blocks whose state this rank holds (under
+// mpirun its own: flow/flow_block.hpp), reading past the others; throws gustwb::Error naming the
+// file and what is wrong (not this format, another grid's block count or cell counts, truncated,
+// corrupt).
 void readFlowSolution(const std::filesystem::path& file, std::vector<flow::FlowBlock>& blocks,
                       double gamma);
 

@@ -79,6 +79,45 @@ TEST(MpiFlow, SteadyMultigridCyclesGiveTheSerialBitsOnEveryRank) {
   }
 }
 
+// A rank holds the flow arrays of its own blocks only (flow/flow_block.hpp, BlockStorage): the
+// others keep their grids and metrics and no state or work arrays. gatherState sends rank 0 the
+// others' Q and W, which are then the serial run's bits; the other ranks still hold none.
+TEST(MpiFlow, ARankHoldsItsOwnBlocksFlowArraysAndRankZeroIsSentTheOthersToWrite) {
+  const Ranks& ranks = Ranks::world();
+  const test::ParallelRun alone = test::steadyRun(false, 1, Ranks::single());
+  flow::FlowSolver solver = test::splitWing(false);
+  solver.setParallel(1, ranks);
+  for (std::size_t bi = 0; bi < solver.blocks().size(); ++bi) {
+    const flow::FlowBlock& b = solver.blocks()[bi];
+    SCOPED_TRACE(testing::Message() << "block " << bi << " on rank " << ranks.rank());
+    const std::size_t n = solver.threads().owns(bi) ? b.size() : 0;
+    EXPECT_EQ(b.holdsState(), n > 0);
+    for (const flow::Field* f : {&b.W, &b.Q, &b.R, &b.dQ})
+      for (const auto& v : f->v) EXPECT_EQ(v.size(), n);
+    EXPECT_EQ(b.diagonal.size(), n);
+    EXPECT_EQ(b.metrics.volume.size(), std::size_t(b.cells[0] * b.cells[1] * b.cells[2]));
+  }
+  flow::SteadySettings s;
+  s.iterations = 6;
+  s.multigrid_levels = 3;
+  s.multigrid_cycle_index = 2;
+  s.residual_drop = 20;
+  solver.solveSteady(s);
+  solver.gatherState();
+  for (std::size_t bi = 0; bi < solver.blocks().size(); ++bi) {
+    const flow::FlowBlock& b = solver.blocks()[bi];
+    SCOPED_TRACE(testing::Message() << "block " << bi << " on rank " << ranks.rank());
+    if (ranks.rank() != 0 && !solver.threads().owns(bi)) {
+      EXPECT_FALSE(b.holdsState());
+      continue;
+    }
+    std::vector<double> q;
+    for (const auto& v : b.Q.v) q.insert(q.end(), v.begin(), v.end());
+    EXPECT_EQ(q, alone.q[bi]);
+    EXPECT_EQ(b.W.v[4].size(), b.size());
+  }
+}
+
 TEST(MpiFlow, TimeStepsOfAPitchingGridGiveTheSerialBitsOnEveryRank) {
   const test::ParallelRun alone = test::pitchingRun(1, Ranks::single());
   expectOwnedBlocksEqual(test::pitchingRun(1, Ranks::world()), alone);

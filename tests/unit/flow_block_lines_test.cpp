@@ -1,7 +1,8 @@
 // The lines the flow kernels run along (flow/flow_block.hpp): the contiguous direction is i, or
 // j where i is thin (the 2D blocks gustwb reads and generates are thin in i), its stride 1;
 // forEachLine visits every interior cell once, in memory order (reversed: backwards), so that a
-// kernel written line by line along it sees the cells in the order of a loop over k, j, i.
+// kernel written line by line along it sees the cells in the order of a loop over k, j, i. And
+// what a block holds (BlockStorage).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -93,6 +94,41 @@ TEST(FlowBlockLines, ZeroHalosClearsTheHalosOnly) {
     }
     EXPECT_EQ(halos, long(b.size()) - b.cells[0] * b.cells[1] * b.cells[2]);
   }
+}
+
+// A block another rank owns keeps its grid and metrics and none of the flow's cell arrays
+// (BlockStorage::GridOnly, flow/flow_block.hpp); made Full again, it has every array of a new
+// block, zero, and the arrays a run adds (the forcing, mu_t, the unsteady terms) stay its own.
+TEST(FlowBlockStorage, GridOnlyReleasesEveryFlowArrayAndFullGivesThemBackAsZeros) {
+  FlowBlock b = box(4, 3, 5);
+  ASSERT_TRUE(b.holdsState());
+  for (Field* f : {&b.W, &b.Q, &b.R, &b.dQ})
+    for (const auto& v : f->v) EXPECT_EQ(v.size(), b.size());
+  b.Q.v[0].assign(b.size(), 1.5);
+  b.P.resize(b.size());
+  b.time_source.resize(b.size());
+  b.mu_t.assign(b.size(), 3.0);
+  b.time_diagonal.assign(b.size(), 2.0);
+  b.gust_flux_sum.assign(b.size(), 1.0);
+  b.viscous_lambda[1].assign(b.size(), 1.0);
+  b.grid_flux[0].assign(b.metrics.faces[0].x.size(), 1.0);
+  const std::size_t cells = b.metrics.volume.size();
+  setStorage(b, BlockStorage::GridOnly);
+  EXPECT_FALSE(b.holdsState());
+  for (const Field* f : {&b.W, &b.Q, &b.R, &b.dQ, &b.P, &b.time_source})
+    for (const auto& v : f->v) EXPECT_EQ(v.capacity(), 0u);
+  for (const std::vector<double>* v : {&b.diagonal, &b.mu_t, &b.time_diagonal, &b.gust_flux_sum,
+                                       &b.viscous_lambda[1], &b.grid_flux[0]})
+    EXPECT_EQ(v->capacity(), 0u);
+  EXPECT_EQ(b.metrics.volume.size(), cells);
+  EXPECT_EQ(b.grid.pointCount(), std::size_t(5 * 4 * 6));
+  setStorage(b, BlockStorage::Full);
+  EXPECT_TRUE(b.holdsState());
+  for (const Field* f : {&b.W, &b.Q, &b.R, &b.dQ})
+    for (const auto& v : f->v) EXPECT_EQ(v, std::vector<double>(b.size(), 0.0));
+  EXPECT_EQ(b.diagonal, std::vector<double>(b.size(), 0.0));
+  EXPECT_TRUE(b.P.v[0].empty());
+  EXPECT_TRUE(b.mu_t.empty());
 }
 
 }  // namespace
