@@ -737,6 +737,14 @@ add_test(NAME parallel.split_same_loads.naca0012_euler_m08
 set_tests_properties(parallel.split_same_loads.naca0012_euler_m08 PROPERTIES
   DEPENDS workflow.run.naca0012_euler_m08
   PASS_REGULAR_EXPRESSION "split into 4 blocks: CL, CD and Cm within 1e-8 of the unsplit run")
+# ... and an unsteady history only within the time-convergence error: the 2D plunge through a
+# 1-cos gust in 4 blocks against one block, at dt and dt / 2 (140 steps, 29 s).
+add_test(NAME parallel.split_unsteady.naca0012_free_plunge_1mcos
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/split_unsteady.sh $<TARGET_FILE:gustwb>
+                 ${PROJECT_SOURCE_DIR}/workflows/naca0012_free_plunge_1mcos.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/split_unsteady 4096 140)
+set_tests_properties(parallel.split_unsteady.naca0012_free_plunge_1mcos PROPERTIES
+  PASS_REGULAR_EXPRESSION "the split history is within the time-convergence error")
 add_test(NAME parallel.mpi_faults
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/parallel/mpi_faults.sh $<TARGET_FILE:gustwb>
                  ${CMAKE_CURRENT_SOURCE_DIR}/coupled/wing_gust_3d.yaml
