@@ -353,7 +353,7 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   for (std::size_t bi = 0; bi < grid.blocks.size(); ++bi)
     blocks.push_back(flow::makeFlowBlock(grid.blocks[bi], owner.empty() || owner[bi] == ranks.rank()
                                                               ? flow::BlockStorage::Full
-                                                              : flow::BlockStorage::GridOnly));
+                                                              : flow::BlockStorage::Geometry));
   {
     // The grid-quality report, in the log and the run directory (mesh/grid_quality.hpp).
     std::vector<std::array<bool, 3>> thin;

@@ -61,6 +61,7 @@ void release(Field& f) {
 
 void setStorage(FlowBlock& b, BlockStorage storage) {
   if (storage == BlockStorage::Full) {
+    if (!b.holdsMetrics()) b.metrics = mesh::computeMetrics(b.grid);
     for (Field* f : {&b.W, &b.Q, &b.R, &b.dQ})
       if (f->v[0].size() != b.size()) f->resize(b.size());
     if (b.diagonal.size() != b.size()) b.diagonal.assign(b.size(), 0.0);
@@ -73,6 +74,10 @@ void setStorage(FlowBlock& b, BlockStorage storage) {
   for (auto& g : b.grid_flux) release(g);
   release(b.gust_flux_sum);
   release(b.time_diagonal);
+  if (storage == BlockStorage::Geometry) return;
+  for (mesh::FaceVectors& S : b.metrics.faces)
+    for (auto* v : {&S.x, &S.y, &S.z, &S.area}) release(*v);
+  release(b.metrics.volume);
 }
 
 void zeroHalos(const FlowBlock& b, std::vector<double>& field) {

@@ -80,9 +80,11 @@ struct FlowBlock {
   std::vector<double> time_diagonal;
   Field time_source;
 
-  // Whether this rank holds the block's flow arrays (BlockStorage below): false for a block that
-  // another rank owns, whose state this rank has not been sent.
+  // Whether this rank holds the block's flow arrays and its metrics (BlockStorage below): false
+  // for a block that another rank owns, whose state this rank has not been sent (or, for the
+  // metrics, on a rank other than 0).
   bool holdsState() const { return !Q.v[0].empty(); }
+  bool holdsMetrics() const { return !metrics.volume.empty(); }
 
   long index(long i, long j, long k) const {
     return (i + halo[0]) + stride[1] * (j + halo[1]) + stride[2] * (k + halo[2]);
@@ -127,13 +129,18 @@ void forEachLine(const FlowBlock& b, Line&& line, bool reversed = false) {
 // contiguous direction two at each end of a line.
 void zeroHalos(const FlowBlock& b, std::vector<double>& field);
 
-// What a rank holds of a block (DESIGN.md, Parallel). Its owner: the state and the work arrays
-// (W, Q, R, dQ, the LU-SGS diagonal). Every other rank: its grid and metrics only (for the
-// interfaces, the implicit lines and the wall faces' geometry), no flow arrays at all, about
-// 170 bytes a cell (halos counted) that a rank of an N-rank run no longer holds for the (N - 1)
-// / N of the grid it does not own. Rank 0 is sent the others' Q and W when it writes the whole
-// field (FlowSolver::gatherState).
-enum class BlockStorage { Full, GridOnly };
+// What a rank holds of a block (DESIGN.md, Parallel):
+//   Full      its owner: the grid, the metrics, the state and the work arrays (W, Q, R, dQ, the
+//             LU-SGS diagonal);
+//   Geometry  the grid and the metrics: every rank's view of another rank's block while the
+//             solver is set up (the interfaces are matched on the faces' areas), and rank 0's
+//             after it (its section cuts; it is sent the others' Q and W when it writes the
+//             whole field: FlowSolver::gatherState);
+//   Grid      the grid points alone: the other ranks' view of another rank's block once the
+//             solver is set up.
+// So a rank of an N-rank run holds no flow arrays (about 170 bytes a cell, halos counted) and,
+// but on rank 0, no metrics (104 bytes a cell) of the (N - 1) / N of the grid it does not own.
+enum class BlockStorage { Full, Geometry, Grid };
 
 // Sets up the block from its grid: metrics, strides, the thin directions (a direction one cell
 // thick must be an extrusion: its two faces equal and opposite), and the flow arrays of
@@ -141,9 +148,10 @@ enum class BlockStorage { Full, GridOnly };
 FlowBlock makeFlowBlock(const mesh::StructuredBlock& grid,
                         BlockStorage storage = BlockStorage::Full);
 
-// Gives the block the flow arrays of `storage`: Full allocates the missing ones (zero), GridOnly
-// releases every cell array of the flow (the state, the work arrays, the multigrid forcing, the
-// eddy viscosity, the unsteady terms), so that their memory goes back.
+// Gives the block what `storage` holds: Full allocates the missing flow arrays (zero) and
+// computes the metrics again if they were released; Geometry releases every cell array of the
+// flow (the state, the work arrays, the multigrid forcing, the eddy viscosity, the unsteady
+// terms), so that their memory goes back; Grid the metrics too (their counts stay).
 void setStorage(FlowBlock& b, BlockStorage storage);
 
 // A block one cell thick in d is an extrusion when its two d-faces are equal (the same area

@@ -70,7 +70,7 @@ Multigrid::Multigrid(FlowSolver& finest, int levels, double damping, int cycle_i
       // Another rank's block: its grid and metrics only (flow/flow_block.hpp, BlockStorage).
       const bool mine = finest.threads().owns(bi);
       FlowBlock c = makeFlowBlock(coarsen(b.grid, b.thin),
-                                  mine ? BlockStorage::Full : BlockStorage::GridOnly);
+                                  mine ? BlockStorage::Full : BlockStorage::Geometry);
       // A coarse level's errors (a diverged cell) name the level (the finest is level 1).
       c.name = fmt::format("{} (multigrid level {})", finest.blocks()[bi].name, l + 1);
       if (mine) c.P.resize(c.size());
@@ -88,6 +88,9 @@ Multigrid::Multigrid(FlowSolver& finest, int levels, double damping, int cycle_i
     coarse_.back()->setImplicitLines(finest.implicitLines());
     coarse_.back()->setParallel(finest.threads().threads(), finest.threads().ranks(),
                                 finest.threads().owner());
+    // Nothing reads another rank's coarse blocks but for their grids (rank 0 writes the finest).
+    for (std::size_t bi = 0; bi < coarse_.back()->blocks().size(); ++bi)
+      if (!finest.threads().owns(bi)) setStorage(coarse_.back()->blocks()[bi], BlockStorage::Grid);
     restricted_.emplace_back(coarse_.back()->blocks().size());
     above = coarse_.back().get();
   }

@@ -25,9 +25,11 @@ FlowSolver::FlowSolver(std::vector<FlowBlock> blocks, const std::vector<FaceKind
 
 void FlowSolver::setParallel(int threads, const parallel::Ranks& ranks, std::vector<int> owner) {
   threads_ = parallel::BlockThreads(blockCells(), threads, ranks, std::move(owner));
-  // A rank holds the flow arrays of its own blocks only (flow/flow_block.hpp, BlockStorage).
+  // A rank holds the flow arrays of its own blocks only, and rank 0 alone the others' metrics
+  // (flow/flow_block.hpp, BlockStorage): the interfaces are matched by now.
+  const BlockStorage others = ranks.rank() == 0 ? BlockStorage::Geometry : BlockStorage::Grid;
   for (std::size_t bi = 0; bi < blocks_.size(); ++bi)
-    setStorage(blocks_[bi], threads_.owns(bi) ? BlockStorage::Full : BlockStorage::GridOnly);
+    setStorage(blocks_[bi], threads_.owns(bi) ? BlockStorage::Full : others);
   boundaries_.distribute(threads_);
   const auto slots = std::size_t(threads_.threads());
   auto perSlot = [slots](auto& scratch) {
@@ -52,6 +54,7 @@ void FlowSolver::setViscous(const ViscousSettings& settings) {
 
 int FlowSolver::wallNormalDirection(std::size_t bi) const {
   const FlowBlock& b = blocks_[bi];
+  if (!b.holdsMetrics()) return -1;  // another rank's block: nothing here runs along its lines
   int symmetry = -1, last = -1;
   for (int d = 0; d < 3; ++d)
     if (!b.thin[d]) last = d;

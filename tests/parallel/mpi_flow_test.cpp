@@ -79,9 +79,10 @@ TEST(MpiFlow, SteadyMultigridCyclesGiveTheSerialBitsOnEveryRank) {
   }
 }
 
-// A rank holds the flow arrays of its own blocks only (flow/flow_block.hpp, BlockStorage): the
-// others keep their grids and metrics and no state or work arrays. gatherState sends rank 0 the
-// others' Q and W, which are then the serial run's bits; the other ranks still hold none.
+// A rank holds the flow arrays of its own blocks only (flow/flow_block.hpp, BlockStorage): of the
+// others it keeps the grids, rank 0 their metrics too, and no state or work arrays. gatherState
+// sends rank 0 the others' Q and W, which are then the serial run's bits; the other ranks still
+// hold none.
 TEST(MpiFlow, ARankHoldsItsOwnBlocksFlowArraysAndRankZeroIsSentTheOthersToWrite) {
   const Ranks& ranks = Ranks::world();
   const test::ParallelRun alone = test::steadyRun(false, 1, Ranks::single());
@@ -95,7 +96,13 @@ TEST(MpiFlow, ARankHoldsItsOwnBlocksFlowArraysAndRankZeroIsSentTheOthersToWrite)
     for (const flow::Field* f : {&b.W, &b.Q, &b.R, &b.dQ})
       for (const auto& v : f->v) EXPECT_EQ(v.size(), n);
     EXPECT_EQ(b.diagonal.size(), n);
-    EXPECT_EQ(b.metrics.volume.size(), std::size_t(b.cells[0] * b.cells[1] * b.cells[2]));
+    // The metrics: the owner's and rank 0's (Geometry); the other ranks keep the grid alone.
+    const bool metrics = n > 0 || ranks.rank() == 0;
+    EXPECT_EQ(b.holdsMetrics(), metrics);
+    EXPECT_EQ(b.metrics.volume.size(),
+              metrics ? std::size_t(b.cells[0] * b.cells[1] * b.cells[2]) : 0u);
+    EXPECT_EQ(b.grid.pointCount(),
+              std::size_t((b.cells[0] + 1) * (b.cells[1] + 1) * (b.cells[2] + 1)));
   }
   flow::SteadySettings s;
   s.iterations = 6;

@@ -97,9 +97,10 @@ TEST(FlowBlockLines, ZeroHalosClearsTheHalosOnly) {
 }
 
 // A block another rank owns keeps its grid and metrics and none of the flow's cell arrays
-// (BlockStorage::GridOnly, flow/flow_block.hpp); made Full again, it has every array of a new
-// block, zero, and the arrays a run adds (the forcing, mu_t, the unsteady terms) stay its own.
-TEST(FlowBlockStorage, GridOnlyReleasesEveryFlowArrayAndFullGivesThemBackAsZeros) {
+// (BlockStorage::Geometry, flow/flow_block.hpp), or its grid alone (Grid); made Full again, it
+// has every array of a new block, zero, and the metrics of its grid, and the arrays a run adds
+// (the forcing, mu_t, the unsteady terms) stay its own.
+TEST(FlowBlockStorage, GeometryReleasesEveryFlowArrayAndFullGivesThemBackAsZeros) {
   FlowBlock b = box(4, 3, 5);
   ASSERT_TRUE(b.holdsState());
   for (Field* f : {&b.W, &b.Q, &b.R, &b.dQ})
@@ -113,7 +114,7 @@ TEST(FlowBlockStorage, GridOnlyReleasesEveryFlowArrayAndFullGivesThemBackAsZeros
   b.viscous_lambda[1].assign(b.size(), 1.0);
   b.grid_flux[0].assign(b.metrics.faces[0].x.size(), 1.0);
   const std::size_t cells = b.metrics.volume.size();
-  setStorage(b, BlockStorage::GridOnly);
+  setStorage(b, BlockStorage::Geometry);
   EXPECT_FALSE(b.holdsState());
   for (const Field* f : {&b.W, &b.Q, &b.R, &b.dQ, &b.P, &b.time_source})
     for (const auto& v : f->v) EXPECT_EQ(v.capacity(), 0u);
@@ -129,6 +130,19 @@ TEST(FlowBlockStorage, GridOnlyReleasesEveryFlowArrayAndFullGivesThemBackAsZeros
   EXPECT_EQ(b.diagonal, std::vector<double>(b.size(), 0.0));
   EXPECT_TRUE(b.P.v[0].empty());
   EXPECT_TRUE(b.mu_t.empty());
+  // Grid: the metrics go too, and come back the same from the grid.
+  const mesh::BlockMetrics before = b.metrics;
+  setStorage(b, BlockStorage::Grid);
+  EXPECT_FALSE(b.holdsState());
+  EXPECT_FALSE(b.holdsMetrics());
+  EXPECT_EQ(b.metrics.volume.capacity(), 0u);
+  for (const mesh::FaceVectors& S : b.metrics.faces)
+    for (const auto* v : {&S.x, &S.y, &S.z, &S.area}) EXPECT_EQ(v->capacity(), 0u);
+  EXPECT_EQ(b.grid.pointCount(), std::size_t(5 * 4 * 6));
+  setStorage(b, BlockStorage::Full);
+  EXPECT_TRUE(b.holdsMetrics());
+  EXPECT_EQ(b.metrics.volume, before.volume);
+  for (int d = 0; d < 3; ++d) EXPECT_EQ(b.metrics.faces[d].z, before.faces[d].z);
 }
 
 }  // namespace
