@@ -750,7 +750,7 @@ add_test(NAME parallel.mpi_faults
                  ${CMAKE_CURRENT_SOURCE_DIR}/coupled/wing_gust_3d.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/mpi_faults)
 set_tests_properties(parallel.mpi_faults PROPERTIES
-  PASS_REGULAR_EXPRESSION "by SIGTERM and resumed at 3 ranks to the serial history; a killed rank and a diverged flow end mpirun")
+  PASS_REGULAR_EXPRESSION "by SIGTERM and resumed at 3 ranks to the serial history; a killed rank and a diverged flow end mpirun; SIGUSR1 stopped steps of [0-9.?]+ s at step [0-9]+ with exit 3")
 add_test(NAME cli.plugins_lists_every_plugin COMMAND gustwb plugins)
 set_tests_properties(cli.plugins_lists_every_plugin PROPERTIES
   PASS_REGULAR_EXPRESSION "flux \\(3\\):.*hlle.*hllew.*roe.*gust \\(7\\):.*cs25_discrete.*gust_file.*harmonic.*indicial_step.*one_minus_cosine.*sharp_edged.*von_karman.*structure \\(4\\):.*modal.*plate.*rigid_plunge.*rigid_plunge_pitch")

@@ -80,9 +80,13 @@ void printSchema(const ParamSchema& schema, int indent) {
 
 namespace {
 
-// SIGINT, SIGTERM and SIGHUP (a dropped ssh session): the first asks the run to stop after the
-// current step (with a checkpoint); a second stops at once, saying so on the console and in the
-// log (write(2) to a descriptor of the log opened for this: a handler may not use the logger).
+// SIGINT, SIGTERM and SIGHUP (a dropped ssh session), and SIGUSR1 and SIGUSR2: the first asks the
+// run to stop after the current step (with a checkpoint); a second stops at once, saying so on
+// the console and in the log (write(2) to a descriptor of the log opened for this: a handler may
+// not use the logger). The user signals are the ones to send under mpirun: Open MPI's mpirun
+// forwards them to every rank and waits for the ranks, where after SIGTERM it kills them within
+// about a second (odls_base_sigkill_timeout), so that a longer step never ends; batch systems
+// send one ahead of a time limit (Slurm's --signal=USR1@seconds).
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_log_fd{-1};
 
@@ -262,6 +266,8 @@ int runOnThisRank(const RunOptions& options) {
     std::signal(SIGINT, onStopSignal);
     std::signal(SIGTERM, onStopSignal);
     std::signal(SIGHUP, onStopSignal);
+    std::signal(SIGUSR1, onStopSignal);
+    std::signal(SIGUSR2, onStopSignal);
     // The renderer is rank 0's; every other rank writes its own blocks of a field output.
     std::optional<render::RunRenderer> renderer;
     std::optional<render::RankFieldPieces> pieces;

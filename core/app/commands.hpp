@@ -15,7 +15,8 @@ namespace gustwb::app {
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitBadInput = 1;
 inline constexpr int kExitStopped = 2;
-inline constexpr int kExitSignal = 3;  // stopped by SIGINT, SIGTERM or SIGHUP after a checkpoint
+// Stopped by a signal (SIGINT, SIGTERM, SIGHUP, SIGUSR1, SIGUSR2) after a checkpoint.
+inline constexpr int kExitSignal = 3;
 inline constexpr int kExitWriteFailed = 4;  // an output could not be written (a full disk)
 
 struct RunOptions {

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Faults of an MPI run (issue 18): SIGTERM to mpirun stops every rank after the same step with one
-# checkpoint, which a run at another rank count resumes to the history of a run that went
-# through; a rank killed with SIGKILL makes mpirun fail instead of hang; a flow that diverges on
-# one rank's block stops every rank with that rank, block and cell named (exit 2).
+# checkpoint (when a step takes less than the second Open MPI waits before SIGKILL), which a run
+# at another rank count resumes to the history of a run that went through; a rank killed with
+# SIGKILL makes mpirun fail instead of hang; a flow that diverges on one rank's block stops every
+# rank with that rank, block and cell named (exit 2); SIGUSR1 stops steps of any length with a
+# checkpoint and exit 3.
 #
 #   mpi_faults.sh GUSTWB WORKFLOW WORKDIR   (WORKFLOW: a coupled 3D run; split into 8 blocks here)
 set -u
@@ -62,4 +64,18 @@ status=$?
 [ "$status" -eq 2 ] || { echo "a diverged flow under mpirun exited $status, not 2"; cat "$work/diverged.log"; exit 1; }
 grep -q "flow solver: block 'wing[.a-z0-9]*' cell ([0-9, ]*) has density" "$work/diverged.log" ||
   { echo "the divergence was not named"; cat "$work/diverged.log"; exit 1; }
-echo "stopped at step $step by SIGTERM and resumed at 3 ranks to the serial history; a killed rank and a diverged flow end mpirun"
+# 4. SIGUSR1 to mpirun, with steps longer than the second Open MPI gives the ranks after it
+#    forwards a SIGTERM: mpirun forwards SIGUSR1 and waits, every rank stops after the same step
+#    with one checkpoint, and mpirun exits with their status, 3.
+start slow 3 --set time.steps=400 --set time.subiterations=60
+kill -USR1 "$pid"
+timeout 300 tail --pid="$pid" -f /dev/null || { echo "mpirun did not stop after SIGUSR1"; exit 1; }
+wait "$pid"
+status=$?
+[ "$status" -eq 3 ] || { echo "mpirun exited $status after SIGUSR1, not 3"; cat "$work/slow.log"; exit 1; }
+slow_step=$(sed -n 's/.*stopped by a signal after step \([0-9]*\) .*/\1/p' "$work/slow.log")
+[ -n "$slow_step" ] || { echo "no stop message after SIGUSR1"; cat "$work/slow.log"; exit 1; }
+[ -f "$work/slow/checkpoints/step_$(printf %010d "$slow_step").ckpt" ] ||
+  { echo "no checkpoint of step $slow_step after SIGUSR1"; ls "$work/slow/checkpoints"; exit 1; }
+seconds=$(sed -n 's/.*elapsed, \([0-9.]*\) s a step.*/\1/p' "$work/slow.log" | tail -1)
+echo "stopped at step $step by SIGTERM and resumed at 3 ranks to the serial history; a killed rank and a diverged flow end mpirun; SIGUSR1 stopped steps of ${seconds:-?} s at step $slow_step with exit 3"
