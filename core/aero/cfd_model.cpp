@@ -339,21 +339,15 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
     if (named_wing)
       wing_walls_ = [wing_face](std::size_t b, int f) { return wing_face[b][std::size_t(f)]; };
   }
-  // Under mpirun the blocks are spread over the ranks by their cells (parallel/ranks.hpp), each
-  // rank's over its threads; a rank makes the flow arrays of its own blocks only.
+  // Under mpirun a rank makes no flow arrays for a block until it knows the block is its own:
+  // setParallel, below, spreads the blocks over the ranks by their work (flow::blockWork, which
+  // needs the interfaces matched: a wake cut's cells are given as walls) and makes the arrays of
+  // the rank's own.
   const parallel::Ranks& ranks = parallel::Ranks::world();
-  std::vector<int> owner;
-  if (ranks.distributed()) {
-    std::vector<std::size_t> cells;
-    for (const auto& b : grid.blocks)  // as FlowSolver::blockCells counts them
-      cells.push_back((b.points[0] - 1) * (b.points[1] - 1) * (b.points[2] - 1));
-    owner = parallel::balanceBlocks(cells, ranks.size());
-  }
   std::vector<flow::FlowBlock> blocks;
-  for (std::size_t bi = 0; bi < grid.blocks.size(); ++bi)
-    blocks.push_back(flow::makeFlowBlock(grid.blocks[bi], owner.empty() || owner[bi] == ranks.rank()
-                                                              ? flow::BlockStorage::Full
-                                                              : flow::BlockStorage::Geometry));
+  for (const auto& b : grid.blocks)
+    blocks.push_back(flow::makeFlowBlock(
+        b, ranks.distributed() ? flow::BlockStorage::Geometry : flow::BlockStorage::Full));
   {
     // The grid-quality report, in the log and the run directory (mesh/grid_quality.hpp).
     std::vector<std::array<bool, 3>> thin;
@@ -431,7 +425,7 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   steady_.multigrid_start = p.integer("multigrid_start");
   steady_.freeze_eddy_viscosity = p.integer("freeze_eddy_viscosity");
   solver_->setImplicitLines(p.string("implicit_lines") == "wall_normal");
-  solver_->setParallel(context.threads, ranks, owner);
+  solver_->setParallel(context.threads, ranks);
   pseudo_cfl_ = p.real("subiteration_cfl");
   frozen_flow_ = p.boolean("frozen_flow");
   if (p.has("initial_solution")) {
@@ -556,7 +550,7 @@ void CfdModel::writeBlocks() const {
   // runs: its rank and its thread there.
   const parallel::BlockThreads& t = solver_->threads();
   const std::vector<std::size_t> cells = solver_->blockCells();
-  const std::vector<int> slot = parallel::threadSlots(cells, t.threads(), t.owner());
+  const std::vector<int> slot = parallel::threadSlots(solver_->blockWork(), t.threads(), t.owner());
   std::string table = "block,name,cells_i,cells_j,cells_k,cells,rank,thread\n";
   for (std::size_t bi = 0; bi < cells.size(); ++bi) {
     const auto& b = solver_->blocks()[bi];
@@ -570,18 +564,20 @@ void CfdModel::logThreads() const {
   const parallel::BlockThreads& t = solver_->threads();
   const parallel::Ranks& ranks = t.ranks();
   const std::vector<std::size_t> cells = solver_->blockCells();
-  // Each part's (rank's or thread's) blocks and cells: the busiest sets the pace.
+  const std::vector<std::size_t> work = solver_->blockWork();
+  // Each part's (rank's or thread's) blocks and cells: the busiest, by the work the blocks were
+  // balanced by (flow::blockWork), sets the pace.
   auto logShares = [&](const char* what, const std::vector<std::vector<std::size_t>>& parts) {
     std::vector<std::string> shares;
     std::size_t most = 0, total = 0;
     for (std::size_t p = 0; p < parts.size(); ++p) {
-      std::size_t n = 0;
-      for (std::size_t bi : parts[p]) n += cells[bi];
-      most = std::max(most, n);
-      total += n;
+      std::size_t n = 0, w = 0;
+      for (std::size_t bi : parts[p]) n += cells[bi], w += work[bi];
+      most = std::max(most, w);
+      total += w;
       shares.push_back(fmt::format("{}: {} blocks {} cells", p, parts[p].size(), n));
     }
-    context_.log->info("{}: {} ({}); the busiest has {:.1f} % of the cells, the balance {:.3f}",
+    context_.log->info("{}: {} ({}); the busiest has {:.1f} % of the work, the balance {:.3f}",
                        what, parts.size(), fmt::join(shares, ", "),
                        100.0 * double(most) / double(total),
                        double(total) / (double(most) * double(parts.size())));

@@ -24,7 +24,7 @@ FlowSolver::FlowSolver(std::vector<FlowBlock> blocks, const std::vector<FaceKind
       lusgs_(1, LuSgs(freestream.gamma)) {}
 
 void FlowSolver::setParallel(int threads, const parallel::Ranks& ranks, std::vector<int> owner) {
-  threads_ = parallel::BlockThreads(blockCells(), threads, ranks, std::move(owner));
+  threads_ = parallel::BlockThreads(blockWork(), threads, ranks, std::move(owner));
   // A rank holds the flow arrays of its own blocks only, and rank 0 alone the others' metrics
   // (flow/flow_block.hpp, BlockStorage): the interfaces are matched by now.
   const BlockStorage others = ranks.rank() == 0 ? BlockStorage::Geometry : BlockStorage::Grid;
@@ -155,6 +155,23 @@ std::vector<std::size_t> FlowSolver::blockCells() const {
   for (const FlowBlock& b : blocks_)
     cells.push_back(std::size_t(b.cells[0] * b.cells[1] * b.cells[2]));
   return cells;
+}
+
+std::vector<std::size_t> blockWork(const std::vector<std::size_t>& cells,
+                                   const std::vector<bool>& walls, bool turbulent) {
+  std::vector<std::size_t> work = cells;
+  if (turbulent)
+    for (std::size_t bi = 0; bi < work.size(); ++bi)
+      if (walls[bi]) work[bi] += cells[bi] * 43 / 100;
+  return work;
+}
+
+std::vector<std::size_t> FlowSolver::blockWork() const {
+  std::vector<bool> walls(blocks_.size(), false);
+  for (std::size_t bi = 0; bi < blocks_.size(); ++bi)
+    for (const FaceBoundary& fb : boundaries_.faces()[bi])
+      for (BoundaryKind k : fb.kind) walls[bi] = walls[bi] || k == BoundaryKind::SlipWall;
+  return flow::blockWork(blockCells(), walls, turbulence_ != nullptr);
 }
 
 std::size_t FlowSolver::cells() const {

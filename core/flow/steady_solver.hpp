@@ -50,6 +50,14 @@ struct ResidualPeak {
   double value = 0.0;                                // |R_rho / V| [rho_inf V_inf / c]
 };
 
+// The work of each block for the balance over ranks and threads, in cells: a block's cells, and
+// with a turbulence model 43 % more for a block that holds walls, whose every cell's vorticity
+// and line Baldwin-Lomax evaluates at every residual (BM_ViscousIteration: Baldwin-Lomax costs the
+// flat plate 1.26 ms an iteration against 0.95 laminar, 0.31 ms over its wall block's 7680 cells:
+// 40 ns a cell, 0.43 of a laminar cell's 93 ns). walls: whether each block has a wall face cell.
+std::vector<std::size_t> blockWork(const std::vector<std::size_t>& cells,
+                                   const std::vector<bool>& walls, bool turbulent);
+
 class FlowSolver {
  public:
   FlowSolver(std::vector<FlowBlock> blocks, const std::vector<FaceKinds>& kinds,
@@ -92,7 +100,7 @@ class FlowSolver {
   // message, the norms are summed in block order. The same bits at any rank and thread count.
   // A rank keeps the flow arrays of its own blocks only: the others' are released (their grids
   // and metrics stay; flow/flow_block.hpp, BlockStorage).
-  // owner: the rank of each block (empty: balanced by cells). Collective: every rank calls it.
+  // owner: the rank of each block (empty: balanced by blockWork). Collective: every rank calls it.
   void setParallel(int threads, const parallel::Ranks& ranks = parallel::Ranks::single(),
                    std::vector<int> owner = {});
   void setThreads(int threads) { setParallel(threads, threads_.ranks(), threads_.owner()); }
@@ -127,6 +135,9 @@ class FlowSolver {
   const Freestream& freestream() const { return freestream_; }
   std::size_t cells() const;
   std::vector<std::size_t> blockCells() const;  // the interior cells of each block
+  // Each block's work, which the blocks are balanced by over the ranks and threads (blockWork
+  // below, with this solver's walls and turbulence model).
+  std::vector<std::size_t> blockWork() const;
 
  private:
   std::vector<FlowBlock> blocks_;

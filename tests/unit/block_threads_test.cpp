@@ -33,6 +33,28 @@ TEST(BlockThreads, EveryBlockOnceTheLargestFirstToTheLeastLoadedThread) {
   EXPECT_EQ(slot_of, (std::vector<int>{1, 0, 0, 1, 1}));
 }
 
+// The balance's work (flow::blockWork): with a turbulence model, a block that holds walls counts
+// 43 % more than its cells (Baldwin-Lomax over its every cell); otherwise cells alone.
+TEST(BlockWork, BaldwinLomaxMakesABlockWithWallsCount43PercentMore) {
+  EXPECT_EQ(flow::blockWork({100, 200, 300}, {true, false, true}, true),
+            (std::vector<std::size_t>{143, 200, 429}));
+  EXPECT_EQ(flow::blockWork({100, 200, 300}, {true, false, true}, false),
+            (std::vector<std::size_t>{100, 200, 300}));
+  // The split wing's pieces (each holds some of the wall): the solver's walls and turbulence model.
+  const flow::FlowSolver turbulent = test::splitWing(true), inviscid = test::splitWing(false);
+  const std::vector<std::size_t> cells = turbulent.blockCells(), work = turbulent.blockWork();
+  EXPECT_EQ(inviscid.blockWork(), cells);
+  std::size_t with = 0;
+  for (std::size_t bi = 0; bi < cells.size(); ++bi) {
+    bool wall = false;
+    for (const auto& fb : turbulent.boundaries().faces()[bi])
+      for (auto k : fb.kind) wall = wall || k == flow::BoundaryKind::SlipWall;
+    EXPECT_EQ(work[bi], wall ? cells[bi] + cells[bi] * 43 / 100 : cells[bi]) << "block " << bi;
+    with += wall;
+  }
+  EXPECT_GT(with, 0u);
+}
+
 TEST(BlockThreads, MoreThreadsThanBlocksLeaveTheRestIdle) {
   const BlockThreads t({5, 5}, 4);
   std::vector<int> seen(2, 0);
