@@ -44,20 +44,22 @@ std::vector<SplitPiece> splitBlocks(const std::vector<StructuredBlock>& blocks,
       done.push_back(std::move(piece));
       continue;
     }
-    // The longest direction (in cells) that can still be cut into whole multigrid pieces.
+    // The longest direction (in cells) that can still be cut into whole multigrid pieces with
+    // two cells or more along it on the coarsest level: a direction of one cell there would be
+    // taken for a 2D block's thin one (flow/flow_block.hpp), which it is not.
     int d = -1;
     for (int c = 0; c < 3; ++c) {
       const std::size_t cells = b.points[std::size_t(c)] - 1;
-      if (!splittable[std::size_t(c)] || cells < 2 * multiple || cells % multiple != 0) continue;
+      if (!splittable[std::size_t(c)] || cells < 4 * multiple || cells % multiple != 0) continue;
       if (d < 0 || cells > b.points[std::size_t(d)] - 1) d = c;
     }
     if (d < 0)
       throw Error(fmt::format(
           "grid block '{}' ({} x {} x {} cells, {} in all) cannot be split to at most {} cells: "
-          "no splittable direction has two whole pieces of {} cells (the multigrid levels' "
-          "multiple) left; raise max_block_cells",
+          "no splittable direction has two pieces of {} cells or more (twice the multigrid "
+          "levels' multiple, {}) left; raise max_block_cells",
           b.name, b.points[0] - 1, b.points[1] - 1, b.points[2] - 1, cellCount(b), max_cells,
-          multiple));
+          2 * multiple, multiple));
     const std::size_t cells = b.points[std::size_t(d)] - 1;
     const std::size_t cut = (cells / multiple / 2) * multiple;  // cells in the first piece
     std::array<std::size_t, 3> lo{0, 0, 0}, n = b.points;

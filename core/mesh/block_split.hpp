@@ -1,7 +1,8 @@
 // Blocks are the unit of distribution and of line-implicit work: a grid source splits its
 // blocks until none holds more than a given number of cells. A block is cut in two across its
 // longest splittable direction, at a cell index that is a multiple of `multiple` (2^(levels-1),
-// so that every multigrid level of each piece is whole) and as near the middle as that allows;
+// so that every multigrid level of each piece is whole), leaving each piece two multiples or more
+// (two cells along it on the coarsest level), and as near the middle as that allows;
 // the pieces share the points of the cut, so their faces there coincide and become a 1-to-1
 // interface (flow/boundaries.hpp finds it). Directions the caller marks unsplittable (the
 // wall-normal one: its lines are solved whole, and Baldwin-Lomax searches them) are never cut.
@@ -22,7 +23,7 @@ struct SplitPiece {
 };
 
 // Throws gustwb::Error when a block larger than max_cells cannot be cut further (every
-// splittable direction already at `multiple` cells), naming the block.
+// splittable direction below 4 `multiple` cells), naming the block.
 std::vector<SplitPiece> splitBlocks(const std::vector<StructuredBlock>& blocks,
                                     std::size_t max_cells, std::size_t multiple,
                                     std::array<bool, 3> splittable);

@@ -359,6 +359,10 @@ TEST(BlockSplit, PiecesAreBoundedWholeForMultigridAndMatchAgain) {
     EXPECT_LE((n[0] - 1) * (n[1] - 1) * (n[2] - 1), 30000u) << p.block.name;
     EXPECT_EQ((n[0] - 1) % 8, 0u) << p.block.name;
     EXPECT_EQ((n[2] - 1) % 8, 0u) << p.block.name;
+    // Two cells or more along every direction on the coarsest of 4 levels (a direction of one
+    // would be taken for a 2D block's thin one).
+    EXPECT_GE(n[0] - 1, 16u) << p.block.name;
+    EXPECT_GE(n[2] - 1, 16u) << p.block.name;
     EXPECT_EQ(n[1], 33u) << p.block.name;  // the wall-normal lines whole
     cells += (n[0] - 1) * (n[1] - 1) * (n[2] - 1);
     split.add(p.block, whole.kinds[p.parent], "wing");
@@ -375,6 +379,28 @@ TEST(BlockSplit, PiecesAreBoundedWholeForMultigridAndMatchAgain) {
         splitBlocks(whole.blocks, 100, 8, {true, false, true});
       },
       ThrowsMessage<Error>(HasSubstr("cannot be split to at most 100 cells")));
+  // 24 cells along k at a multiple of 8 cannot give two pieces of 16: the cut is refused, not
+  // made into a piece of 8 whose coarsest level is one cell thick (the M6 thin-layer grid split
+  // to 8000 cells stopped at the first multigrid cycle that way).
+  StructuredBlock box;
+  box.name = "box";
+  box.resize(17, 5, 25);
+  for (std::size_t k = 0; k < 25; ++k)
+    for (std::size_t j = 0; j < 5; ++j)
+      for (std::size_t i = 0; i < 17; ++i) {
+        const std::size_t m = box.index(i, j, k);
+        box.x[m] = double(i);
+        box.y[m] = double(j);
+        box.z[m] = double(k);
+      }
+  EXPECT_THAT(
+      [&] {
+        splitBlocks({box}, 1000, 8, {false, false, true});
+      },
+      ThrowsMessage<Error>(HasSubstr("two pieces of 16 cells or more")));
+  const auto halves = splitBlocks({box}, 1000, 4, {false, false, true});  // at a multiple of 4
+  ASSERT_EQ(halves.size(), 2u);
+  for (const auto& p : halves) EXPECT_EQ(p.block.points[2], 13u) << p.block.name;
 }
 
 TEST(GridQuality, NamesTheWorstCellOfEachMeasure) {
