@@ -9,24 +9,14 @@
 #include <vector>
 
 #include "flow/flow_block.hpp"
+#include "support/unit_box.hpp"
 
 namespace gustwb::flow {
 namespace {
 
 // A box of ni x nj x nk cells, unit cells.
 FlowBlock box(std::size_t ni, std::size_t nj, std::size_t nk) {
-  mesh::StructuredBlock g;
-  g.name = "box";
-  g.resize(ni + 1, nj + 1, nk + 1);
-  for (std::size_t k = 0; k <= nk; ++k)
-    for (std::size_t j = 0; j <= nj; ++j)
-      for (std::size_t i = 0; i <= ni; ++i) {
-        const std::size_t n = g.index(i, j, k);
-        g.x[n] = double(i);
-        g.y[n] = double(j);
-        g.z[n] = double(k);
-      }
-  return makeFlowBlock(g);
+  return makeFlowBlock(test::unitBox(ni, nj, nk));
 }
 
 // The interior cells in the order of for k, for j, for i.

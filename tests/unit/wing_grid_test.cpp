@@ -18,6 +18,7 @@
 #include "mesh/grid_quality.hpp"
 #include "mesh/metrics.hpp"
 #include "mesh/wing_c_h_grid.hpp"
+#include "support/unit_box.hpp"
 
 namespace gustwb::mesh {
 namespace {
@@ -382,17 +383,7 @@ TEST(BlockSplit, PiecesAreBoundedWholeForMultigridAndMatchAgain) {
   // 24 cells along k at a multiple of 8 cannot give two pieces of 16: the cut is refused, not
   // made into a piece of 8 whose coarsest level is one cell thick (the M6 thin-layer grid split
   // to 8000 cells stopped at the first multigrid cycle that way).
-  StructuredBlock box;
-  box.name = "box";
-  box.resize(17, 5, 25);
-  for (std::size_t k = 0; k < 25; ++k)
-    for (std::size_t j = 0; j < 5; ++j)
-      for (std::size_t i = 0; i < 17; ++i) {
-        const std::size_t m = box.index(i, j, k);
-        box.x[m] = double(i);
-        box.y[m] = double(j);
-        box.z[m] = double(k);
-      }
+  const StructuredBlock box = test::unitBox(16, 4, 24);
   EXPECT_THAT(
       [&] {
         splitBlocks({box}, 1000, 8, {false, false, true});
