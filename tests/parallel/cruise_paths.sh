@@ -13,8 +13,7 @@ gustwb=$1 workflow=$2 work=$3
 shift 3
 extra=("$@")
 rm -rf "$work" && mkdir -p "$work"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-export OMPI_MCA_btl_vader_single_copy_mechanism=none
+source "$(dirname "$0")/open_mpi_env.sh"
 
 # run NAME NP ARGS...: gustwb run of the workflow into $work/NAME, as one process (NP 1) or under
 # mpirun.

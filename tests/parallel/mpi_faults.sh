@@ -10,9 +10,7 @@
 set -u
 gustwb=$1 workflow=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-# Containers often forbid the cross-memory attach of Open MPI's shared-memory transport.
-export OMPI_MCA_btl_vader_single_copy_mechanism=none
+source "$(dirname "$0")/open_mpi_env.sh"
 split=(--set aerodynamics.grid.max_block_cells=4000)
 
 # start NAME ROWS ARGS...: mpirun -np 2 in the background (pid in $pid) until history has ROWS.

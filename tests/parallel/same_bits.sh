@@ -13,9 +13,7 @@ gustwb=$1 workflow=$2 work=$3 mode=$4
 shift 4
 extra=("$@")
 rm -rf "$work" && mkdir -p "$work"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-# Containers often forbid the cross-memory attach of Open MPI's shared-memory transport.
-export OMPI_MCA_btl_vader_single_copy_mechanism=none
+source "$(dirname "$0")/open_mpi_env.sh"
 
 # launch COUNT ARGS...: gustwb with COUNT threads or ranks.
 launch() {

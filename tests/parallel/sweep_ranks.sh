@@ -8,9 +8,7 @@
 set -u
 gustwb=$1 workflow=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-# Containers often forbid the cross-memory attach of Open MPI's shared-memory transport.
-export OMPI_MCA_btl_vader_single_copy_mechanism=none
+source "$(dirname "$0")/open_mpi_env.sh"
 # Four scan values and two golden-section cases; the flow solver alone confirms (3 cases), its
 # grid split into 4 blocks; 250 steps (the longest gust has passed by then).
 cfd='{model: cfd, grid: {generator: naca_c_grid, points_around: 129, points_normal: 33, points_wake: 21, far_field_chords: 30, max_block_cells: 1100}, flux: {plugin: hllew}, steady_iterations: 300, multigrid_levels: 3, residual_drop: 5}'
