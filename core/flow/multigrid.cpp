@@ -67,7 +67,8 @@ Multigrid::Multigrid(FlowSolver& finest, int levels, double damping, int cycle_i
     std::vector<FlowBlock> blocks;
     for (std::size_t bi = 0; bi < above->blocks().size(); ++bi) {
       const FlowBlock& b = above->blocks()[bi];
-      // Another rank's block: its grid and metrics only (flow/flow_block.hpp, BlockStorage).
+      // Another rank's block: no flow arrays (flow/flow_block.hpp, BlockStorage); its metrics
+      // too go once the level's interfaces are matched (below).
       const bool mine = finest.threads().owns(bi);
       FlowBlock c = makeFlowBlock(coarsen(b.grid, b.thin),
                                   mine ? BlockStorage::Full : BlockStorage::Geometry);
