@@ -88,6 +88,7 @@ add_library(gustwb_core SHARED
   aero/builtins.cpp
   case/workflow.cpp
   case/resume_compatibility.cpp
+  coupling/stop_request.cpp
   coupling/time_loop.cpp
   coupling/gust_in_time.cpp
   coupling/sweep.cpp

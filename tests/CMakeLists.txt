@@ -719,7 +719,7 @@ add_test(NAME parallel.cruise_paths.wing_gust_3d
                  ${CMAKE_CURRENT_SOURCE_DIR}/coupled/wing_gust_3d.yaml
                  ${CMAKE_CURRENT_BINARY_DIR}/runs/cruise_paths --set aerodynamics.grid.max_block_cells=4000)
 set_tests_properties(parallel.cruise_paths.wing_gust_3d PROPERTIES
-  PASS_REGULAR_EXPRESSION "a cruise from its file at 3 ranks, and from its checkpoint at 2 resumed at 3 \\([0-9]+ steps\\), give the serial histories")
+  PASS_REGULAR_EXPRESSION "a cruise from its file at 3 ranks, from its checkpoint at 2 resumed at 3 \\([0-9]+ steps\\), and stopped at 2 after iteration [0-9]+ and resumed at 3, give the serial histories")
 # A sweep under mpirun (the quasi-steady search, the flow solver's confirmation in 4 blocks): the
 # serial sweep's tables and histories at 2 ranks, and stopped at 2 and resumed at 3 (25 s).
 add_test(NAME parallel.sweep_ranks.naca0012_cs25_sweep

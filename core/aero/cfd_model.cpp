@@ -3,13 +3,16 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <optional>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "coupling/stop_request.hpp"
 #include "flow/span_loads.hpp"
 #include "io/atomic_file.hpp"
 #include "io/flow_solution.hpp"
@@ -779,6 +782,10 @@ void CfdModel::initialize() {
   } else {
     steadyCruise();
   }
+  afterCruise();
+}
+
+void CfdModel::afterCruise() {
   holdCruiseCirculation();
   solver_->gatherState();  // the cruise's files (rank 0's) read every block
   if (!context_.output_dir.empty() && solver_->threads().ranks().rank() == 0)
@@ -786,16 +793,38 @@ void CfdModel::initialize() {
   finishCruise();
 }
 
-void CfdModel::steadyCruise() {
-  solver_->initializeFreestream();
+namespace {
+
+// The first bytes of an unfinished cruise's state (a finished one's begin with its CL).
+constexpr std::string_view kUnfinishedCruise = "gustwb unfinished cruise 1\n";
+
+// convergence.csv cut back to its header and the rows of the first `iterations` iterations: those
+// of a stopped cruise that a second signal may have left beyond its checkpoint.
+void keepConvergenceRows(const std::filesystem::path& file, long iterations) {
+  std::ifstream in(file);
+  std::string kept, line;
+  for (bool header = true; std::getline(in, line); header = false)
+    if (header || std::strtol(line.c_str(), nullptr, 10) <= iterations) kept += line + "\n";
+  in.close();
+  io::writeFileAtomically(file, kept, "the cruise's convergence history");
+}
+
+}  // namespace
+
+void CfdModel::steadyCruise(const flow::SteadyResult* from) {
+  if (!from) solver_->initializeFreestream();
+  const bool root = solver_->threads().ranks().rank() == 0;
   std::FILE* convergence = nullptr;
   if (!context_.output_dir.empty()) {
-    convergence = std::fopen((context_.output_dir / "convergence.csv").c_str(), "w");
-    if (convergence) std::fputs("iteration,residual [rho],CL,CD,Cm\n", convergence);
+    const std::filesystem::path file = context_.output_dir / "convergence.csv";
+    if (from && root) keepConvergenceRows(file, from->iterations);
+    convergence = std::fopen(file.c_str(), from ? "a" : "w");
+    if (convergence && !from) std::fputs("iteration,residual [rho],CL,CD,Cm\n", convergence);
   }
   flow::SteadyResult r;
+  steady_.stop = stopRequested;
   try {
-    r = solveSteady(convergence);
+    r = solveSteady(convergence, from ? *from : flow::SteadyResult{});
   } catch (const Error& e) {
     if (convergence) std::fclose(convergence);
     throw Error(std::string("the steady (cruise) solution: ") + e.what() +
@@ -803,30 +832,90 @@ void CfdModel::steadyCruise() {
                 "first_order)");
   }
   if (convergence) std::fclose(convergence);
+  if (r.stopped)
+    throw CruiseStopped(
+        unfinishedCruiseState(r),
+        fmt::format("the steady cruise after iteration {} of at most {}, its "
+                    "residual {:.2f} of {} orders down",
+                    r.iterations, steady_.iterations, r.orders, steady_.residual_drop));
   reportCruise(r);
 }
 
-flow::SteadyResult CfdModel::solveSteady(std::FILE* convergence) {
+// What continues a stopped cruise: its iteration count and first residual (the CFL ramp's clock
+// and the drop's reference) and every block's Q, W and mu_t (held while the eddy viscosity is
+// frozen), halo cells included, gathered to rank 0, which writes the checkpoint. (With Q alone
+// and W from its interior, the RAE 2822's continued cruise diverged at the first iteration: W's
+// halo cells were left at zero where the free stream had filled them.)
+std::string CfdModel::unfinishedCruiseState(const flow::SteadyResult& r) {
+  solver_->gatherState();
+  io::ByteWriter out;
+  out.put<std::int64_t>(r.iterations);
+  out.put<double>(r.first);
+  out.put<double>(r.orders);
+  out.put<std::uint64_t>(solver_->blocks().size());
+  for (const auto& b : solver_->blocks()) {
+    for (const flow::Field* f : {&b.Q, &b.W})
+      for (const auto& v : f->v) out.putDoubles(v);
+    out.putDoubles(b.mu_t);
+  }
+  return std::string(kUnfinishedCruise) + out.release();
+}
+
+void CfdModel::continueCruise(const std::string& bytes) {
+  io::ByteReader in(std::string_view(bytes).substr(kUnfinishedCruise.size()),
+                    "the flow solver's checkpoint of an unfinished cruise");
+  flow::SteadyResult from;
+  from.iterations = long(in.get<std::int64_t>());
+  from.first = in.get<double>();
+  from.orders = in.get<double>();
+  if (in.get<std::uint64_t>() != solver_->blocks().size()) in.fail("another number of blocks");
+  for (auto& b : solver_->blocks()) {
+    // Another rank's block: read past it (its owner keeps it).
+    const bool held = b.holdsState();
+    for (flow::Field* f : {&b.Q, &b.W})
+      for (auto& v : f->v) {
+        std::vector<double> x = in.getDoubles();
+        if (x.size() != b.size()) in.fail("a flow array of another size (another grid)");
+        if (held) v = std::move(x);
+      }
+    std::vector<double> mu_t = in.getDoubles();
+    if (!mu_t.empty() && mu_t.size() != b.size()) in.fail("an eddy viscosity of another size");
+    if (held && !mu_t.empty()) b.mu_t = std::move(mu_t);
+  }
+  if (!in.done()) in.fail("data after the flow state");
+  context_.log->info(
+      "the steady cruise continues from its checkpoint: iteration {}, residual {:.2f} orders down",
+      from.iterations, from.orders);
+  steadyCruise(&from);
+  afterCruise();
+}
+
+flow::SteadyResult CfdModel::solveSteady(std::FILE* convergence, const flow::SteadyResult& from) {
   const double alpha = reference_.alpha_rad;
-  return solver_->solveSteady(steady_, [&](long it, double residual) {
-    if (convergence || it % 100 == 0) {
-      const flow::Coefficients c =
-          flow::wallCoefficients(solver_->blocks(), solver_->boundaries(), solver_->freestream(),
-                                 alpha, reference_area_, moment_point_, solver_->viscous());
-      if (convergence) {
-        std::fprintf(convergence, "%ld,%.6e,%.8f,%.8f,%.8f\n", it, residual, c.cl, c.cd, c.cm);
-        std::fflush(convergence);
-      }
-      if (it % 100 == 0) {
-        const flow::ResidualPeak peak = solver_->residualPeak();
-        context_.log->info(
-            "steady iteration {}: residual {:.3e}  CL = {:.5f}  CD = {:.5f}  (largest {:.2e} in "
-            "block '{}' cell ({}, {}, {}) at x = {:.4g}, z = {:.4g} c)",
-            it, residual, c.cl, c.cd, peak.value, solver_->blocks()[peak.block].name,
-            peak.cell[0] + 1, peak.cell[1] + 1, peak.cell[2] + 1, peak.centre.x(), peak.centre.z());
-      }
-    }
-  });
+  return solver_->solveSteady(
+      steady_,
+      [&](long it, double residual) {
+        if (convergence || it % 100 == 0) {
+          const flow::Coefficients c = flow::wallCoefficients(
+              solver_->blocks(), solver_->boundaries(), solver_->freestream(), alpha,
+              reference_area_, moment_point_, solver_->viscous());
+          if (convergence) {
+            std::fprintf(convergence, "%ld,%.6e,%.8f,%.8f,%.8f\n", it, residual, c.cl, c.cd, c.cm);
+            std::fflush(convergence);
+          }
+          if (it % 100 == 0) {
+            const flow::ResidualPeak peak = solver_->residualPeak();
+            context_.log->info(
+                "steady iteration {}: residual {:.3e}  CL = {:.5f}  CD = {:.5f}  (largest {:.2e} "
+                "in "
+                "block '{}' cell ({}, {}, {}) at x = {:.4g}, z = {:.4g} c)",
+                it, residual, c.cl, c.cd, peak.value, solver_->blocks()[peak.block].name,
+                peak.cell[0] + 1, peak.cell[1] + 1, peak.cell[2] + 1, peak.centre.x(),
+                peak.centre.z());
+          }
+        }
+      },
+      from);
 }
 
 void CfdModel::reportCruise(const flow::SteadyResult& r) {
@@ -1155,6 +1244,7 @@ void CfdModel::holdCruiseCirculation() {
 }
 
 void CfdModel::restoreState(const std::string& bytes) {
+  if (bytes.starts_with(kUnfinishedCruise)) return continueCruise(bytes);
   io::ByteReader in(bytes, "the flow solver's checkpoint");
   cruise_.cl = in.get<double>();
   cruise_.cd = in.get<double>();

@@ -66,10 +66,17 @@ class CfdModel final : public AerodynamicModel {
   void sampleModes();
   void logThreads() const;   // how the blocks are spread over parallel.threads
   void writeBlocks() const;  // blocks.csv: each block's cells, rank and thread
-  void steadyCruise();       // the steady solution from the free stream
-  flow::SteadyResult solveSteady(std::FILE* convergence);  // ... its iterations
-  void reportCruise(const flow::SteadyResult& result);     // ... its log lines
-  void generalizedForces(std::vector<double>& F) const;    // Eq. 5 of the current wall loads [N]
+  // The steady solution from the free stream, or continued from a cruise a stop request ended
+  // (from: its iterations so far, the state already set). Throws CruiseStopped
+  // (coupling/stop_request.hpp) with the state to continue from when a stop request ends it.
+  void steadyCruise(const flow::SteadyResult* from = nullptr);
+  flow::SteadyResult solveSteady(std::FILE* convergence,
+                                 const flow::SteadyResult& from);  // ... its iterations
+  void afterCruise();  // the cruise's circulation, cruise.flow and finishCruise
+  std::string unfinishedCruiseState(const flow::SteadyResult& r);  // bytes CruiseStopped holds
+  void continueCruise(const std::string& bytes);                   // restoreState of those bytes
+  void reportCruise(const flow::SteadyResult& result);             // ... its log lines
+  void generalizedForces(std::vector<double>& F) const;  // Eq. 5 of the current wall loads [N]
   void finishCruise();  // the cruise's loads, forces and surface file
   // The far field's point vortex held at the cruise's circulation for the time steps.
   void holdCruiseCirculation();

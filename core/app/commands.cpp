@@ -253,7 +253,9 @@ int runOnThisRank(const RunOptions& options) {
     if (!kept.empty())
       log->warn("--force cleared only gustwb's own outputs; kept what it did not write: {}",
                 fmt::join(kept, ", "));
-    if (resume)
+    if (resume && resume->sections.count(kUnfinishedCruiseSection))
+      log->info("resuming from the checkpoint of the unfinished cruise");
+    else if (resume)
       log->info("resuming from checkpoint step {} (t = {:.4f} c/V)", resume->step, resume->time);
     for (const auto* selection : {&wf.aerodynamics, &wf.structure, &wf.gust}) {
       if (!selection->entry) continue;

@@ -24,6 +24,7 @@
 #include "coupling/sweep.hpp"
 #include "gustwb/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
 #include "io/run_directory.hpp"
 #include "parallel/ranks.hpp"
 #include "render/run_renderer.hpp"
@@ -111,9 +112,10 @@ void writeTable(const std::filesystem::path& file, const std::string& text, cons
 }
 
 // One case of the sweep into case_dir, the sweep's overrides and these: resumed from its
-// checkpoint when it is the stopped case of a resumed sweep (and has begun), else afresh. (Under
-// mpirun the ranks but the first read a resumed case's checkpoint from case_dir and write into
-// their own scratch.)
+// checkpoint when it is the stopped case of a resumed sweep and has one (a case stopped in its
+// cruise has that of the unfinished cruise; one killed before any checkpoint has none), else
+// afresh. (Under mpirun the ranks but the first read a resumed case's checkpoint from case_dir and
+// write into their own scratch.)
 int runCase(const RunOptions& options, const std::vector<std::string>& more,
             const std::filesystem::path& case_dir, bool resume_it) {
   RunOptions one;
@@ -121,7 +123,10 @@ int runCase(const RunOptions& options, const std::vector<std::string>& more,
   one.overrides = options.overrides;
   one.overrides.insert(one.overrides.end(), more.begin(), more.end());
   one.sweep_case = true;
-  if (rootSays(resume_it && std::filesystem::exists(case_dir / kResolvedWorkflowFile))) {
+  std::error_code ec;
+  const bool begun = std::filesystem::exists(case_dir / kResolvedWorkflowFile, ec) &&
+                     !std::filesystem::is_empty(case_dir / io::kCheckpointFolder, ec) && !ec;
+  if (rootSays(resume_it && begun)) {
     one.resume = case_dir;
   } else {
     one.output = case_dir;

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "coupling/gust_in_time.hpp"
+#include "coupling/stop_request.hpp"
 #include "coupling/time_loop.hpp"
 #include "io/atomic_file.hpp"
 #include "io/history_table.hpp"
@@ -169,8 +170,16 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
     columns.push_back(fmt::format("F{} [{}]", i + 1, forceUnit(modes[i].q_unit)));
   const std::vector<std::string> extra = aero->extraLoadNames();
   for (const auto& name : extra) columns.push_back(name);
-  const std::optional<long long> resume_after =
-      control.resume ? std::optional<long long>(control.resume->step) : std::nullopt;
+  // A checkpoint of a cruise that a stop request ended (its one section) continues the cruise;
+  // any other resumes after its step.
+  const std::string* unfinished_cruise = nullptr;
+  if (control.resume)
+    if (const auto it = control.resume->sections.find(kUnfinishedCruiseSection);
+        it != control.resume->sections.end())
+      unfinished_cruise = &it->second;
+  const std::optional<long long> resume_after = control.resume && !unfinished_cruise
+                                                    ? std::optional<long long>(control.resume->step)
+                                                    : std::nullopt;
   HistoryWriter history(run_dir / (suffix.empty() ? std::string(kHistoryFile) : "history" + tail),
                         columns, resume_after);
   // The subiteration convergence of every step: how many, and the flow residual of Eq. 2 at
@@ -235,8 +244,7 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
   // Under mpirun every rank makes the checkpoint (the flow's state is gathered from the blocks'
   // owners) and rank 0 writes it.
   const parallel::Ranks& ranks = parallel::Ranks::world();
-  auto checkpoint = [&](const char* why) {
-    io::Checkpoint c = loop.save();
+  auto write = [&](io::Checkpoint c, const char* why) {
     if (ranks.rank() != 0) return;
     c.workflow_hash = control.workflow_hash;
     const auto t0 = std::chrono::steady_clock::now();
@@ -250,6 +258,7 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
              summary_out.last_checkpoint.filename().string(),
              double(std::filesystem::file_size(summary_out.last_checkpoint)) / 1e6, ms);
   };
+  auto checkpoint = [&](const char* why) { write(loop.save(), why); };
   auto fields = [&] {
     if (!control.on_fields) return;
     OutputFrame frame;
@@ -265,13 +274,33 @@ RunSummary runWorkflow(const Workflow& wf, CaseModels& models, AerodynamicModel&
   const auto start = std::chrono::steady_clock::now();
   auto last_progress = start;
   long long first_step = 1;
-  if (control.resume) {
+  // The run's stop request reaches the cruise too (aero/cfd_model.cpp).
+  const ScopedStopRequest stop_request(control.stop);
+  if (control.resume && !unfinished_cruise) {
     loop.restore(*control.resume);
     first_step = control.resume->step + 1;
     log->info("resumed at step {} (t = {:.4f} c/V) from its checkpoint", control.resume->step,
               control.resume->time);
   } else {
-    loop.initialize();
+    try {
+      if (unfinished_cruise)
+        loop.continueCruise(*unfinished_cruise);
+      else
+        loop.initialize();
+    } catch (const CruiseStopped& e) {
+      // Every rank stopped after the same iteration; the model's state is gathered on rank 0.
+      if (control.checkpoints) {
+        io::Checkpoint c;
+        c.workflow_hash = control.workflow_hash;
+        c.sections[kUnfinishedCruiseSection] = e.state();
+        write(std::move(c), "the unfinished cruise");
+      }
+      log->warn("stopped by a signal in {}; resume with: gustwb run {} --resume {}", e.what(),
+                wf.file.string(), run_dir.string());
+      summary.stopped = true;
+      summary.last_checkpoint = summary_out.last_checkpoint;
+      return summary;
+    }
     history.write(record());
     fields();
     if (control.checkpoints) checkpoint("the cruise");

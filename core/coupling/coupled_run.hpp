@@ -52,8 +52,13 @@ struct RunControl {
   std::function<void(const OutputFrame&)> on_fields;  // at every field output, when given
 };
 
+// The one section of the checkpoint of a cruise that a stop request ended (step 0): the
+// aerodynamic model's state to continue it from (CruiseStopped, coupling/stop_request.hpp). The
+// finished cruise's checkpoint, also step 0, replaces it.
+inline constexpr const char* kUnfinishedCruiseSection = "unfinished cruise";
+
 struct RunSummary {
-  bool stopped = false;                   // by control.stop, after a checkpoint
+  bool stopped = false;                   // by control.stop, after a checkpoint (in the cruise too)
   std::filesystem::path last_checkpoint;  // the newest one written ("" for none)
   long long steps = 0;
   double wall_seconds = 0.0;

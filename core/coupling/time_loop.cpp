@@ -14,6 +14,15 @@ CoupledTimeLoop::CoupledTimeLoop(AerodynamicModel& aero, ModalIntegrator& struct
 
 void CoupledTimeLoop::initialize() {
   aero_.initialize();
+  cruiseLoads();
+}
+
+void CoupledTimeLoop::continueCruise(const std::string& state) {
+  aero_.restoreState(state);
+  cruiseLoads();
+}
+
+void CoupledTimeLoop::cruiseLoads() {
   aero_.beginStep(0.0, time_.dt, time_.phi);
   aero_.subiterate(MotionState{structure_.q(), structure_.qdot()}, loads_);
   aero_.endStep();

@@ -8,6 +8,7 @@
 // step's first subiteration (at most time.max_subiterations).
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "case/workflow.hpp"
@@ -22,8 +23,11 @@ class CoupledTimeLoop {
   // structure: built with dt [s] = time.dt [c/V] times c / V.
   CoupledTimeLoop(AerodynamicModel& aero, ModalIntegrator& structure, const TimeSettings& time);
 
-  // The cruise (t = 0): the aerodynamic model's initial solution and its loads at rest.
+  // The cruise (t = 0): the aerodynamic model's initial solution and its loads at rest. A stop
+  // request may end the model's cruise early: then it throws CruiseStopped
+  // (coupling/stop_request.hpp), whose state continueCruise takes to do the rest.
   void initialize();
+  void continueCruise(const std::string& state);
   // Checkpoints: the loop's, the structure's and the aerodynamic model's state after a step (or
   // after initialize), as checkpoint sections; restore() replaces initialize() on a resume.
   io::Checkpoint save() const;
@@ -47,6 +51,7 @@ class CoupledTimeLoop {
   std::vector<double> qddot() const;
 
  private:
+  void cruiseLoads();  // the loads of the cruise, at rest
   AerodynamicModel& aero_;
   ModalIntegrator& structure_;
   TimeSettings time_;

@@ -376,12 +376,16 @@ double FlowSolver::explicitTimeStep(double cfl) {
 }
 
 SteadyResult FlowSolver::solveSteady(const SteadySettings& s,
-                                     const std::function<void(long, double)>& progress) {
+                                     const std::function<void(long, double)>& progress,
+                                     const SteadyResult& from) {
   SteadyResult result;
-  double first = 0.0;
+  result.iterations = from.iterations;
+  result.first = from.first;
+  result.orders = from.orders;
   std::unique_ptr<Multigrid> multigrid;
-  for (long it = 0; it < s.iterations; ++it) {
-    if (s.freeze_eddy_viscosity > 0 && it == s.freeze_eddy_viscosity) freezeEddyViscosity(true);
+  for (long it = from.iterations; it < s.iterations; ++it) {
+    if (s.freeze_eddy_viscosity > 0 && it >= s.freeze_eddy_viscosity && !eddy_frozen_)
+      freezeEddyViscosity(true);
     if (s.multigrid_levels > 1 && !multigrid && it >= s.multigrid_start)
       multigrid = std::make_unique<Multigrid>(*this, s.multigrid_levels, s.multigrid_damping,
                                               s.multigrid_cycle_index);
@@ -394,11 +398,16 @@ SteadyResult FlowSolver::solveSteady(const SteadySettings& s,
     result.iterations = it + 1;
     // The drop is counted from the first residual that is not zero: a viscous flow started
     // uniform has none in its density at the first iteration (no-slip acts on momentum).
-    if (first == 0.0) first = r;
-    result.orders = r > 0.0 && first > 0.0 ? std::log10(first / r) : 0.0;
+    if (result.first == 0.0) result.first = r;
+    result.orders = r > 0.0 && result.first > 0.0 ? std::log10(result.first / r) : 0.0;
     if (progress) progress(it + 1, r);
-    if (first > 0.0 && result.orders >= s.residual_drop) break;
-    if (first == 0.0 && viscous_.empty()) break;  // a uniform flow that stays uniform
+    if (result.first > 0.0 && result.orders >= s.residual_drop) break;
+    if (result.first == 0.0 && viscous_.empty()) break;  // a uniform flow that stays uniform
+    // Every rank ends after the same iteration: a request seen by any of them.
+    if (s.stop && threads_.ranks().any(s.stop()) && it + 1 < s.iterations) {
+      result.stopped = true;
+      break;
+    }
   }
   freezeEddyViscosity(false);  // time-accurate steps update it again
   return result;

@@ -34,12 +34,17 @@ struct SteadySettings {
   // 743 four-level cycles.
   double multigrid_damping = 0.7;
   int multigrid_cycle_index = 1;  // 1 V-cycles, 2 W-cycles
+  // Asked after every iteration (when given): true ends the iterations there, on every rank if
+  // on any (a stop request, coupling/stop_request.hpp).
+  std::function<bool()> stop;
 };
 
 struct SteadyResult {
   long iterations = 0;
   double orders = 0.0;            // log10 of the first over the last density residual
-  std::vector<double> residuals;  // per iteration, RMS of R_rho / V
+  std::vector<double> residuals;  // per iteration (of this call), RMS of R_rho / V
+  double first = 0.0;             // the first residual that is not zero: the drop's reference
+  bool stopped = false;           // by settings.stop, before the drop or the iteration limit
 };
 
 // Where the density residual is largest: the cell a stalled convergence is to be looked for in.
@@ -74,8 +79,13 @@ class FlowSolver {
   ResidualPeak residualPeak() const;
   // ... and the LU-SGS update of Q and W from the current R.
   void relax(double cfl, double omega);
+  // Iterates to settings.residual_drop orders or settings.iterations. progress(iteration, residual)
+  // after each. from: the result of iterations stopped before (settings.stop), which these
+  // continue: their count (the CFL ramp's, the multigrid start's and the eddy viscosity's
+  // freeze's clock) and the first residual; from the same state, the same bits as one call.
   SteadyResult solveSteady(const SteadySettings& settings,
-                           const std::function<void(long, double)>& progress = {});
+                           const std::function<void(long, double)>& progress = {},
+                           const SteadyResult& from = {});
   // One explicit step of dt [c/V], second-order strong-stability-preserving Runge-Kutta
   // (Heun; Shu and Osher, J. Comput. Phys. 77, 1988), for time-accurate checks of the spatial
   // discretisation: Q1 = Q - dt R(Q) / V, Q <- (Q + Q1 - dt R(Q1) / V) / 2.

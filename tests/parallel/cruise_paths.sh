@@ -5,7 +5,9 @@
 #   1. aerodynamics.initial_solution: the cruise.flow of an earlier run, read at 3 ranks, gives
 #      the history of the same run as one process, byte for byte;
 #   2. the cruise's checkpoint (step 0, the steady state): written at 2 ranks and resumed at 3
-#      with the steps, it gives the history of the serial run that went through.
+#      with the steps, it gives the history of the serial run that went through;
+#   3. the checkpoint of a cruise stopped part-way (SIGUSR1 to mpirun at 2 ranks) resumed at 3:
+#      the serial run's convergence history, cruise.flow and history, byte for byte.
 #
 #   cruise_paths.sh GUSTWB WORKFLOW WORKDIR [--set KEY=VALUE ...]
 set -u
@@ -51,4 +53,28 @@ grep -q "resuming from checkpoint step 0 " "$work/resumed.log" ||
   { echo "did not resume from the cruise's checkpoint"; cat "$work/resumed.log"; exit 1; }
 cmp "$work/serial/history.csv" "$work/cruise_only/history.csv" ||
   { echo "the cruise's checkpoint written at 2 ranks and resumed at 3 differs from the serial run"; exit 1; }
-echo "a cruise from its file at 3 ranks, and from its checkpoint at 2 resumed at 3 ($steps steps), give the serial histories"
+# mpirun itself is signalled (not a `timeout` in front of it, which a SIGUSR1 would end, leaving
+# mpirun running on).
+mpirun --oversubscribe -np 2 "$gustwb" run "$workflow" --output "$work/stopped" --force \
+  "${extra[@]}" > "$work/stopped.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 1200); do
+  [ -f "$work/stopped/convergence.csv" ] && [ "$(wc -l < "$work/stopped/convergence.csv")" -ge 40 ] && break
+  sleep 0.05
+done
+kill -USR1 "$pid"
+wait "$pid"
+status=$?
+[ "$status" -eq 3 ] && grep -q "stopped by a signal in the steady cruise after iteration" "$work/stopped.log" ||
+  { echo "the cruise stopped at 2 ranks: exit $status, or no stop in the cruise"; cat "$work/stopped.log"; exit 1; }
+done_rows=$(($(wc -l < "$work/stopped/convergence.csv") - 1))
+timeout 600 mpirun --oversubscribe -np 3 "$gustwb" run "$workflow" --resume "$work/stopped" \
+  "${extra[@]}" > "$work/stopped_resumed.log" 2>&1 ||
+  { echo "resuming the unfinished cruise at 3 ranks failed"; cat "$work/stopped_resumed.log"; exit 1; }
+grep -q "resuming from the checkpoint of the unfinished cruise" "$work/stopped_resumed.log" ||
+  { echo "did not resume the unfinished cruise"; cat "$work/stopped_resumed.log"; exit 1; }
+for f in convergence.csv cruise.flow history.csv; do
+  cmp "$work/serial/$f" "$work/stopped/$f" ||
+    { echo "$f of the cruise stopped at 2 ranks and resumed at 3 differs from the serial run's"; exit 1; }
+done
+echo "a cruise from its file at 3 ranks, from its checkpoint at 2 resumed at 3 ($steps steps), and stopped at 2 after iteration $done_rows and resumed at 3, give the serial histories"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Stop a coupled run with SIGTERM part-way, resume it, and compare its history and subiteration
-# log with those of a run that went through: they must be the same bytes. The stop must be
+# Stop a coupled run with SIGTERM part-way (in the steps, and in the steady cruise), resume it, and
+# compare its history and subiteration log with those of a run that went through: they must be the
+# same bytes. The stop must be
 # clean (exit status 3, a checkpoint named in the log), the log of both parts kept. Then the
 # other ways a run is stopped: two signals, SIGHUP, a second run into a live one, SIGKILL.
 #
@@ -49,6 +50,35 @@ for f in history.csv subiterations.csv fields/volume.pvd fields/wall.pvd fields/
   fields/volume_000400/naca0012.vts; do
   cmp "$work/through/$f" "$work/stopped/$f" ||
     { echo "$f differs between the run that went through and the stopped and resumed one"; exit 1; }
+done
+
+# A stop in the steady cruise (4000 iterations here, about 2 s): it ends after an iteration with the
+# checkpoint of the unfinished cruise (exit 3), and the resumed run continues the cruise to the
+# convergence history, cruise.flow and history of the run that went through.
+cruise=(--set aerodynamics.steady_iterations=4000 --set time.steps=20)
+"$gustwb" run "$workflow" --output "$work/cruise_through" --force "${cruise[@]}" > "$work/cruise_through.log" 2>&1 ||
+  { echo "the run with the long cruise failed"; cat "$work/cruise_through.log"; exit 1; }
+"$gustwb" run "$workflow" --output "$work/cruise_stopped" --force "${cruise[@]}" > "$work/cruise_stopped.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 3000); do
+  [ -f "$work/cruise_stopped/convergence.csv" ] && [ "$(wc -l < "$work/cruise_stopped/convergence.csv")" -ge 500 ] && break
+  sleep 0.01
+done
+kill -TERM "$pid"
+wait "$pid"
+status=$?
+[ "$status" -eq 3 ] && grep -q "stopped by a signal in the steady cruise after iteration" "$work/cruise_stopped.log" &&
+  grep -q "checkpoint 0 (the unfinished cruise)" "$work/cruise_stopped.log" ||
+  { echo "the cruise stopped by SIGTERM: exit $status, or no stop in the cruise"; cat "$work/cruise_stopped.log"; exit 1; }
+[ ! -e "$work/cruise_stopped/cruise.flow" ] || { echo "a stopped cruise wrote cruise.flow"; exit 1; }
+cruise_rows=$(($(wc -l < "$work/cruise_stopped/convergence.csv") - 1))
+"$gustwb" run "$workflow" --resume "$work/cruise_stopped" "${cruise[@]}" > "$work/cruise_resumed.log" 2>&1 ||
+  { echo "resuming the unfinished cruise failed"; cat "$work/cruise_resumed.log"; exit 1; }
+grep -q "the steady cruise continues from its checkpoint: iteration $cruise_rows," "$work/cruise_resumed.log" ||
+  { echo "the resumed cruise did not continue at iteration $cruise_rows"; cat "$work/cruise_resumed.log"; exit 1; }
+for f in convergence.csv cruise.flow history.csv subiterations.csv; do
+  cmp "$work/cruise_through/$f" "$work/cruise_stopped/$f" ||
+    { echo "$f of the cruise stopped and resumed differs from the run that went through"; exit 1; }
 done
 
 # A finished run taken further: 200 steps, then resumed to the workflow's 400, the same history as
@@ -112,4 +142,4 @@ if [ -n "$xvfb" ]; then
   if kill -0 "$xvfb" 2> /dev/null; then echo "Xvfb $xvfb outlived a SIGKILLed gustwb"; exit 1; fi
 fi
 [ -f "$work/live/history.csv" ] || { echo "the refused run removed the live run's history"; exit 1; }
-echo "stopped after $((steps - 2)) steps (exit 3), resumed: history.csv, subiterations.csv and the field series identical, the log appended; a second signal stops at once and says so; SIGHUP stops cleanly; a finished run extends; a live run's directory is locked${xvfb:+; its Xvfb died with it}"
+echo "stopped after $((steps - 2)) steps (exit 3), resumed: history.csv, subiterations.csv and the field series identical, the log appended; stopped in the cruise after iteration $cruise_rows and resumed: the same convergence, cruise and history; a second signal stops at once and says so; SIGHUP stops cleanly; a finished run extends; a live run's directory is locked${xvfb:+; its Xvfb died with it}"

@@ -106,5 +106,40 @@ TEST(EulerSteady, CoarseningHalvesEveryDirectionThatIsNotThin) {
   EXPECT_THROW(coarsen(c, {false, false, false}), Error);        // one cell in i cannot halve
 }
 
+TEST(EulerSteady, IterationsStoppedAndContinuedGiveTheBitsOfOneSolve) {
+  // A stop request (settings.stop) ends the iterations after the 25th, the CFL ramp (50
+  // iterations) and the multigrid start (5) still going; continued from that result, the
+  // residuals and every cell's state are one solve's, bit for bit.
+  SteadySettings s;
+  s.iterations = 60;
+  s.multigrid_levels = 3;
+  s.multigrid_start = 5;
+  s.multigrid_cycle_index = 2;
+  auto through = test::naca0012OnSharedGrid();
+  const SteadyResult one = through->solveSteady(s);
+  ASSERT_FALSE(one.stopped);
+  ASSERT_EQ(one.iterations, 60);
+
+  auto parted = test::naca0012OnSharedGrid();
+  long asked = 0;
+  s.stop = [&asked] { return ++asked == 25; };
+  const SteadyResult first = parted->solveSteady(s);
+  EXPECT_TRUE(first.stopped);
+  EXPECT_EQ(first.iterations, 25);
+  EXPECT_EQ(first.first, one.first);
+  s.stop = {};
+  const SteadyResult rest = parted->solveSteady(s, {}, first);
+  EXPECT_FALSE(rest.stopped);
+  EXPECT_EQ(rest.iterations, 60);
+  std::vector<double> residuals = first.residuals;
+  residuals.insert(residuals.end(), rest.residuals.begin(), rest.residuals.end());
+  EXPECT_EQ(residuals, one.residuals);
+  EXPECT_EQ(rest.orders, one.orders);
+  for (std::size_t b = 0; b < through->blocks().size(); ++b)
+    for (int v = 0; v < kVars; ++v)
+      EXPECT_EQ(parted->blocks()[b].Q.v[std::size_t(v)], through->blocks()[b].Q.v[std::size_t(v)])
+          << "block " << b << ", variable " << v;
+}
+
 }  // namespace
 }  // namespace gustwb::flow
