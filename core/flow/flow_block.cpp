@@ -80,27 +80,4 @@ void setStorage(FlowBlock& b, BlockStorage storage) {
   release(b.metrics.volume);
 }
 
-void zeroHalos(const FlowBlock& b, std::vector<double>& field) {
-  // Line by line along the contiguous direction a, halo lines included: a line with a halo index
-  // across it is zeroed whole, an interior line at its two ends only (a thin direction has no
-  // halos, so a 2D block's lines are its rows along j).
-  const int a = b.contiguous();
-  const std::size_t t0 = std::size_t(a + 1) % 3, t1 = std::size_t(a + 2) % 3;
-  const long h = b.halo[a], n = b.cells[a], length = n + 2 * h;
-  for (long c = -b.halo[t1]; c < b.cells[t1] + b.halo[t1]; ++c)
-    for (long l = -b.halo[t0]; l < b.cells[t0] + b.halo[t0]; ++l) {
-      std::array<long, 3> ijk{0, 0, 0};
-      ijk[std::size_t(a)] = -h;
-      ijk[t0] = l;
-      ijk[t1] = c;
-      double* line = field.data() + b.index(ijk[0], ijk[1], ijk[2]);
-      if (l < 0 || l >= b.cells[t0] || c < 0 || c >= b.cells[t1]) {
-        std::fill_n(line, length, 0.0);
-      } else {
-        std::fill_n(line, h, 0.0);
-        std::fill_n(line + h + n, h, 0.0);
-      }
-    }
-}
-
 }  // namespace gustwb::flow

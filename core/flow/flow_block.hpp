@@ -124,11 +124,6 @@ void forEachLine(const FlowBlock& b, Line&& line, bool reversed = false) {
     }
 }
 
-// Sets the halo cells of one of the block's cell arrays (size() entries) to zero and leaves its
-// interior cells as they are: the halo planes and rows as contiguous runs, the halos along the
-// contiguous direction two at each end of a line.
-void zeroHalos(const FlowBlock& b, std::vector<double>& field);
-
 // What a rank holds of a block (DESIGN.md, Parallel):
 //   Full      its owner: the grid, the metrics, the state and the work arrays (W, Q, R, dQ, the
 //             LU-SGS diagonal);

@@ -59,9 +59,11 @@ const std::array<std::array<std::vector<double>, 3>, 3>& InviscidResidual::unitF
 void InviscidResidual::compute(FlowBlock& b) {
   const auto& unit = unitFaces(b);
   // The contiguous direction a first: its pass sets every interior cell's R (a memset of the
-  // whole array and a read of it would otherwise come first), the others add to it. The halos'
-  // R is zero (the viscous terms of a boundary face add to it; nothing reads it).
-  for (auto& r : b.R.v) zeroHalos(b, r);
+  // whole array and a read of it would otherwise come first), the others add to it. R's halo
+  // cells are zero from the allocation on and no pass writes them (the viscous terms skip halo
+  // cells; ViscousUnsteady.TheResidualsHaloCellsStayZero), so they are not cleared here (on a 3D
+  // block they are about 0.6 as many as the interior cells; clearing them was 1 % of a 3D
+  // iteration's profile).
   const int a = b.contiguous();  // i, or j where i is thin (a 2D block in the j-k plane)
   computeAlongLines(b, a, unit[std::size_t(a)]);
   for (int d = 0; d < 3; ++d)

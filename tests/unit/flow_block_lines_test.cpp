@@ -67,25 +67,6 @@ TEST(FlowBlockLines, EveryInteriorCellOnceInMemoryOrder) {
   }
 }
 
-// zeroHalos: every halo cell of the array (a thin direction has none) is zero afterwards, every
-// interior cell keeps its value.
-TEST(FlowBlockLines, ZeroHalosClearsTheHalosOnly) {
-  for (const FlowBlock& b : {box(4, 3, 5), box(1, 6, 4), box(5, 1, 3), box(1, 1, 7)}) {
-    std::vector<double> field(b.size(), 7.0);
-    zeroHalos(b, field);
-    std::vector<bool> interior(b.size(), false);
-    for (long k = 0; k < b.cells[2]; ++k)
-      for (long j = 0; j < b.cells[1]; ++j)
-        for (long i = 0; i < b.cells[0]; ++i) interior[std::size_t(b.index(i, j, k))] = true;
-    long halos = 0;
-    for (std::size_t m = 0; m < b.size(); ++m) {
-      EXPECT_EQ(field[m], interior[m] ? 7.0 : 0.0) << "entry " << m;
-      halos += !interior[m];
-    }
-    EXPECT_EQ(halos, long(b.size()) - b.cells[0] * b.cells[1] * b.cells[2]);
-  }
-}
-
 // A block another rank owns keeps its grid and metrics and none of the flow's cell arrays
 // (BlockStorage::Geometry, flow/flow_block.hpp), or its grid alone (Grid); made Full again, it
 // has every array of a new block, zero, and the metrics of its grid, and the arrays a run adds

@@ -90,6 +90,54 @@ TEST(ViscousUnsteady, AWallWithoutSlipMovesWithTheGridTangentiallyToo) {
   EXPECT_LT(worst, 1e-6);
 }
 
+// The residual's halo cells are zero from the allocation on, and no pass writes them (the
+// inviscid passes write interior cells, the viscous terms skip halo cells, the forcing and the
+// time terms add zero halos, a coarse level's R is its forcing's copy): so nothing clears them at
+// each residual. Checked after W-cycles of the steady solver and dual-time subiterations on
+// a pitching grid, with thin-layer terms, on every level's blocks through the finest's R.
+TEST(ViscousUnsteady, TheResidualsHaloCellsStayZero) {
+  auto solver = viscousNaca(0.02, false);
+  auto haloEntries = [&] {
+    long nonzero = 0, halos = 0;
+    for (const FlowBlock& b : solver->blocks()) {
+      std::vector<bool> interior(b.size(), false);
+      for (long k = 0; k < b.cells[2]; ++k)
+        for (long j = 0; j < b.cells[1]; ++j)
+          for (long i = 0; i < b.cells[0]; ++i) interior[std::size_t(b.index(i, j, k))] = true;
+      for (const auto& r : b.R.v)
+        for (std::size_t m = 0; m < b.size(); ++m)
+          if (!interior[m]) {
+            ++halos;
+            nonzero += r[m] != 0.0;
+          }
+    }
+    EXPECT_GT(halos, 0);
+    return nonzero;
+  };
+  SteadySettings s;
+  s.iterations = 20;
+  s.multigrid_levels = kLevels;
+  s.multigrid_cycle_index = 2;
+  solver->solveSteady(s);
+  EXPECT_EQ(haloEntries(), 0) << "after the steady W-cycles";
+  UnsteadyFlow unsteady(*solver, kLevels, 1.0, 2);
+  std::vector<mesh::StructuredBlock> base, grids;
+  for (const auto& blk : solver->blocks()) base.push_back(blk.grid);
+  mesh::GridMotion motion(base, {}, 0.0, 1.0);
+  for (int n = 1; n <= 2; ++n) {
+    mesh::RigidMotion rigid;
+    rigid.centre = {0.25, 0.0, 0.0};
+    rigid.theta = 0.01 * n;
+    motion.place(rigid, {}, grids);
+    unsteady.beginStep(0.05, 0.5);
+    unsteady.moveGrid(grids);
+    for (int p = 0; p < 3; ++p) unsteady.subiterate();
+    unsteady.endStep();
+  }
+  solver->evaluateResidual();
+  EXPECT_EQ(haloEntries(), 0) << "after the subiterations on the pitching grid";
+}
+
 TEST(ViscousUnsteady, ThePitchingCaseWithThinLayerTermsIsSecondOrderInTime) {
   const auto start = viscousNaca(0.016 * M_PI / 180.0, true);
   const double dt = 0.4;
