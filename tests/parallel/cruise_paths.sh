@@ -16,6 +16,7 @@ shift 3
 extra=("$@")
 rm -rf "$work" && mkdir -p "$work"
 source "$(dirname "$0")/open_mpi_env.sh"
+source "$(dirname "$0")/../support/signal_in_cruise.sh"
 
 # run NAME NP ARGS...: gustwb run of the workflow into $work/NAME, as one process (NP 1) or under
 # mpirun.
@@ -57,14 +58,7 @@ cmp "$work/serial/history.csv" "$work/cruise_only/history.csv" ||
 # mpirun running on).
 mpirun --oversubscribe -np 2 "$gustwb" run "$workflow" --output "$work/stopped" --force \
   "${extra[@]}" > "$work/stopped.log" 2>&1 &
-pid=$!
-for _ in $(seq 1 1200); do
-  [ -f "$work/stopped/convergence.csv" ] && [ "$(wc -l < "$work/stopped/convergence.csv")" -ge 40 ] && break
-  sleep 0.05
-done
-kill -USR1 "$pid"
-wait "$pid"
-status=$?
+signal_in_cruise $! "$work/stopped" 40 USR1
 [ "$status" -eq 3 ] && grep -q "stopped by a signal in the steady cruise after iteration" "$work/stopped.log" ||
   { echo "the cruise stopped at 2 ranks: exit $status, or no stop in the cruise"; cat "$work/stopped.log"; exit 1; }
 done_rows=$(($(wc -l < "$work/stopped/convergence.csv") - 1))

@@ -9,6 +9,7 @@
 set -u
 gustwb=$1 workflow=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
+source "$(dirname "$0")/../support/signal_in_cruise.sh"
 
 # start_and_wait NAME ROWS [OPTION...]: start a run into $work/NAME in the background (its pid in
 # $pid) and wait until its history has ROWS lines.
@@ -59,14 +60,7 @@ cruise=(--set aerodynamics.steady_iterations=4000 --set time.steps=20)
 "$gustwb" run "$workflow" --output "$work/cruise_through" --force "${cruise[@]}" > "$work/cruise_through.log" 2>&1 ||
   { echo "the run with the long cruise failed"; cat "$work/cruise_through.log"; exit 1; }
 "$gustwb" run "$workflow" --output "$work/cruise_stopped" --force "${cruise[@]}" > "$work/cruise_stopped.log" 2>&1 &
-pid=$!
-for _ in $(seq 1 3000); do
-  [ -f "$work/cruise_stopped/convergence.csv" ] && [ "$(wc -l < "$work/cruise_stopped/convergence.csv")" -ge 500 ] && break
-  sleep 0.01
-done
-kill -TERM "$pid"
-wait "$pid"
-status=$?
+signal_in_cruise $! "$work/cruise_stopped" 500 TERM
 [ "$status" -eq 3 ] && grep -q "stopped by a signal in the steady cruise after iteration" "$work/cruise_stopped.log" &&
   grep -q "checkpoint 0 (the unfinished cruise)" "$work/cruise_stopped.log" ||
   { echo "the cruise stopped by SIGTERM: exit $status, or no stop in the cruise"; cat "$work/cruise_stopped.log"; exit 1; }
