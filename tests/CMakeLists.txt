@@ -519,12 +519,17 @@ add_test(NAME cli.sweep_of_an_unknown_key_is_refused
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/support/run_expect_status.cmake)
 set_tests_properties(cli.sweep_of_an_unknown_key_is_refused PROPERTIES
   PASS_REGULAR_EXPRESSION "sweep case 1 of 5 [(]aerodynamics.cm_qq_per_rad=-2[)]: [^\n]*cm_qq_per_rad: unknown key; did you mean 'cm_q_per_rad'")
-# The M 2 rectangular wing, coarse: CL within 2 % of linear theory's 0.034489 at 1 deg
-# (0.0338-0.0351 as the log rounds it; measured 0.03498 coarse, 0.03509 medium).
+# The M 2 rectangular wing, coarse: converged 8 orders, and CL within 2 % of linear theory's
+# 0.0172445 at 0.5 deg (measured 0.0174994 coarse, +1.48 %; 0.0174469 medium; 0.0174232 fine).
 set_tests_properties(workflow.run.supersonic_rectangular_wing.coarse PROPERTIES
-  PASS_REGULAR_EXPRESSION
-    "residual fell [8-9][.][0-9][0-9] orders; CL = 0[.]03(3[89]|4[0-9]|5[01]),"
+  PASS_REGULAR_EXPRESSION "residual fell [8-9][.][0-9][0-9] orders"
   FAIL_REGULAR_EXPRESSION "error")
+add_test(NAME workflow.files.supersonic_rectangular_wing.coarse.linear_theory
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/support/last_value.sh
+                 ${CMAKE_CURRENT_BINARY_DIR}/runs/supersonic_rectangular_wing_coarse/history.csv
+                 CL 0.0168996 0.0175894)
+set_tests_properties(workflow.files.supersonic_rectangular_wing.coarse.linear_theory PROPERTIES
+  DEPENDS workflow.run.supersonic_rectangular_wing.coarse)
 # The SST stand-in's wing-body (its body wrapped into the grid's root plane): runs, lifts, and
 # reports its loads by component (coarse, 600 cycles, when written: M 0.9 CL 0.1097, wing 0.0926,
 # body 0.0171; M 2 CL 0.0692, wing 0.0581, body 0.0111; the paper's 0.112 at M 2 is for NEXST-1's
