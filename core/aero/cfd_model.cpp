@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <initializer_list>
 #include <optional>
 #include <sstream>
 #include <string_view>
@@ -798,6 +799,24 @@ namespace {
 // The first bytes of an unfinished cruise's state (a finished one's begin with its CL).
 constexpr std::string_view kUnfinishedCruise = "gustwb unfinished cruise 1\n";
 
+// A checkpoint's flow fields of a block, every variable's array halos included ...
+void putFields(io::ByteWriter& out, std::initializer_list<const flow::Field*> fields) {
+  for (const flow::Field* f : fields)
+    for (const auto& v : f->v) out.putDoubles(v);
+}
+
+// ... read back into the block when this rank holds its state; another rank's block is read past
+// (its owner keeps it).
+void getFields(io::ByteReader& in, const flow::FlowBlock& b,
+               std::initializer_list<flow::Field*> fields) {
+  for (flow::Field* f : fields)
+    for (auto& v : f->v) {
+      std::vector<double> x = in.getDoubles();
+      if (x.size() != b.size()) in.fail("a flow array of another size (another grid)");
+      if (b.holdsState()) v = std::move(x);
+    }
+}
+
 // convergence.csv cut back to its header and the rows of the first `iterations` iterations: those
 // of a stopped cruise that a second signal may have left beyond its checkpoint.
 void keepConvergenceRows(const std::filesystem::path& file, long iterations) {
@@ -854,8 +873,7 @@ std::string CfdModel::unfinishedCruiseState(const flow::SteadyResult& r) {
   out.put<double>(r.orders);
   out.put<std::uint64_t>(solver_->blocks().size());
   for (const auto& b : solver_->blocks()) {
-    for (const flow::Field* f : {&b.Q, &b.W})
-      for (const auto& v : f->v) out.putDoubles(v);
+    putFields(out, {&b.Q, &b.W});
     out.putDoubles(b.mu_t);
   }
   return std::string(kUnfinishedCruise) + out.release();
@@ -870,17 +888,10 @@ void CfdModel::continueCruise(const std::string& bytes) {
   from.orders = in.get<double>();
   if (in.get<std::uint64_t>() != solver_->blocks().size()) in.fail("another number of blocks");
   for (auto& b : solver_->blocks()) {
-    // Another rank's block: read past it (its owner keeps it).
-    const bool held = b.holdsState();
-    for (flow::Field* f : {&b.Q, &b.W})
-      for (auto& v : f->v) {
-        std::vector<double> x = in.getDoubles();
-        if (x.size() != b.size()) in.fail("a flow array of another size (another grid)");
-        if (held) v = std::move(x);
-      }
+    getFields(in, b, {&b.Q, &b.W});
     std::vector<double> mu_t = in.getDoubles();
     if (!mu_t.empty() && mu_t.size() != b.size()) in.fail("an eddy viscosity of another size");
-    if (held && !mu_t.empty()) b.mu_t = std::move(mu_t);
+    if (b.holdsState() && !mu_t.empty()) b.mu_t = std::move(mu_t);
   }
   if (!in.done()) in.fail("data after the flow state");
   context_.log->info(
@@ -907,8 +918,7 @@ flow::SteadyResult CfdModel::solveSteady(std::FILE* convergence, const flow::Ste
             const flow::ResidualPeak peak = solver_->residualPeak();
             context_.log->info(
                 "steady iteration {}: residual {:.3e}  CL = {:.5f}  CD = {:.5f}  (largest {:.2e} "
-                "in "
-                "block '{}' cell ({}, {}, {}) at x = {:.4g}, z = {:.4g} c)",
+                "in block '{}' cell ({}, {}, {}) at x = {:.4g}, z = {:.4g} c)",
                 it, residual, c.cl, c.cd, peak.value, solver_->blocks()[peak.block].name,
                 peak.cell[0] + 1, peak.cell[1] + 1, peak.cell[2] + 1, peak.centre.x(),
                 peak.centre.z());
@@ -1231,8 +1241,7 @@ std::string CfdModel::saveState() const {
   } else {
     solver_->gatherState();  // rank 0 writes the checkpoint (coupled_run.cpp)
     out.put<std::uint64_t>(solver_->blocks().size());
-    for (const auto& b : solver_->blocks())
-      for (const auto& v : b.Q.v) out.putDoubles(v);
+    for (const auto& b : solver_->blocks()) putFields(out, {&b.Q});
   }
   return out.release();
 }
@@ -1260,14 +1269,8 @@ void CfdModel::restoreState(const std::string& bytes) {
   } else {
     if (in.get<std::uint64_t>() != solver_->blocks().size()) in.fail("another number of blocks");
     for (auto& b : solver_->blocks()) {
-      // Another rank's block: read past it (its owner keeps it).
-      const bool held = b.holdsState();
-      for (auto& v : b.Q.v) {
-        std::vector<double> x = in.getDoubles();
-        if (x.size() != b.size()) in.fail("a flow array of another size (another grid)");
-        if (held) v = std::move(x);
-      }
-      if (held) flow::primitiveFromConserved(b, reference_.gamma);
+      getFields(in, b, {&b.Q});
+      if (b.holdsState()) flow::primitiveFromConserved(b, reference_.gamma);
     }
   }
   if (!in.done()) in.fail("data after the flow state");
