@@ -3,7 +3,10 @@
 // iteration. Items are cells, so items_per_second inverts to seconds per cell per iteration.
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <ctime>
+#include <fstream>
 
 #include "flow/multigrid.hpp"
 #include "flow/steady_solver.hpp"
@@ -270,14 +273,27 @@ std::unique_ptr<FlowSolver> extrudedNaca0012(std::size_t n_span) {
   return solver;
 }
 
-// One iteration of the extruded grid alone (range: span cells), per cell: what a profile of the
-// 3D cell reads.
+// The process's resident memory [bytes] (Linux: /proc/self/statm, in pages).
+double residentBytes() {
+  std::ifstream statm("/proc/self/statm");
+  double pages = 0.0, resident = 0.0;
+  statm >> pages >> resident;
+  return resident * double(sysconf(_SC_PAGESIZE));
+}
+
+// One iteration of the extruded grid alone (range: span cells; 8, 32 and 64 give 131072, 524288
+// and 1048576 cells), per cell: what a profile of the 3D cell reads, and the 1e5 and 1e6
+// cells. bytes_per_cell is the resident memory the solver added (its fields and work arrays).
 void BM_ExtrudedIteration3D(benchmark::State& state) {
+  const double before = residentBytes();
   auto solver = extrudedNaca0012(std::size_t(state.range(0)));
+  const double added = residentBytes() - before;
   for (auto _ : state) benchmark::DoNotOptimize(solver->iterate(100.0, 1.0));
   state.SetItemsProcessed(state.iterations() * std::int64_t(solver->cells()));
+  state.counters["cells"] = double(solver->cells());
+  state.counters["bytes_per_cell"] = added / double(solver->cells());
 }
-BENCHMARK(BM_ExtrudedIteration3D)->Arg(8)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ExtrudedIteration3D)->Arg(8)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
 // A 2D cell out of the cache: the NACA 0012 on a generated 1025 x 257 C-grid (262144 cells, as
 // many as the extruded grid at 16 span cells; its fields no longer fit the caches the shared
