@@ -546,6 +546,15 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
   context_.log->info("flow solver: {} blocks, {} cells, {} interface cells, flux {}",
                      solver_->blocks().size(), solver_->cells(),
                      solver_->boundaries().interfaceCells(), p.plugin("flux").plugin);
+  long sheet_cells = 0;
+  for (const auto& kinds : solver_->faceKinds())
+    for (const mesh::SheetRegion& r : kinds.sheets)
+      sheet_cells += (r.hi[0] - r.lo[0]) * (r.hi[1] - r.lo[1]) * r.rows;
+  if (sheet_cells > 0)
+    context_.log->info(
+        "flow solver: the trailing vortex sheet's {} cells, their faces' linear waves damped by "
+        "the flux's entropy_fix_sheet (inviscid flow only)",
+        sheet_cells);
   logThreads();
 }
 

@@ -80,4 +80,32 @@ void setStorage(FlowBlock& b, BlockStorage storage) {
   release(b.metrics.volume);
 }
 
+void markSheetFaces(FlowBlock& b, const std::vector<mesh::SheetRegion>& sheets) {
+  for (auto& flags : b.sheet_face) flags.clear();
+  for (const mesh::SheetRegion& r : sheets) {
+    const int d = r.face / 2;
+    const std::size_t t0 = std::size_t(d + 1) % 3, t1 = std::size_t(d + 2) % 3;
+    const long rows = std::min(r.rows, b.cells[std::size_t(d)]);
+    for (long c = std::max(0L, r.lo[1]); c < std::min(r.hi[1], b.cells[t1]); ++c)
+      for (long a = std::max(0L, r.lo[0]); a < std::min(r.hi[0], b.cells[t0]); ++a)
+        for (long layer = 0; layer < rows; ++layer) {
+          std::array<std::size_t, 3> cell{0, 0, 0};
+          cell[t0] = std::size_t(a);
+          cell[t1] = std::size_t(c);
+          cell[std::size_t(d)] =
+              std::size_t(r.face % 2 == 0 ? layer : b.cells[std::size_t(d)] - 1 - layer);
+          for (int e = 0; e < 3; ++e) {
+            if (b.thin[std::size_t(e)]) continue;
+            const mesh::FaceVectors& S = b.metrics.faces[std::size_t(e)];
+            auto& flags = b.sheet_face[std::size_t(e)];
+            if (flags.empty()) flags.assign(S.count[0] * S.count[1] * S.count[2], 0);
+            std::array<std::size_t, 3> upper = cell;
+            upper[std::size_t(e)] += 1;
+            flags[S.index(cell[0], cell[1], cell[2])] = 1;
+            flags[S.index(upper[0], upper[1], upper[2])] = 1;
+          }
+        }
+  }
+}
+
 }  // namespace gustwb::flow

@@ -10,9 +10,11 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "mesh/boundary_kind.hpp"
 #include "mesh/metrics.hpp"
 #include "mesh/structured_block.hpp"
 
@@ -76,6 +78,10 @@ struct FlowBlock {
   int viscous_direction = -1;
   std::vector<double> mu_t;
   std::array<std::vector<double>, 3> viscous_lambda;
+  // Per face of each direction (indexed as the metrics' faces): 1 where the face is a cell's of
+  // a region where the grid expects a captured vortex sheet (mesh::SheetRegion), else 0; empty
+  // in a direction without such faces. The flux schemes see it (FaceStates::sheet).
+  std::array<std::vector<std::uint8_t>, 3> sheet_face;
   std::vector<double> gust_flux_sum;
   std::vector<double> time_diagonal;
   Field time_source;
@@ -148,6 +154,10 @@ FlowBlock makeFlowBlock(const mesh::StructuredBlock& grid,
 // flow (the state, the work arrays, the multigrid forcing, the eddy viscosity, the unsteady
 // terms), so that their memory goes back; Grid the metrics too (their counts stay).
 void setStorage(FlowBlock& b, BlockStorage storage);
+
+// b.sheet_face from the block's sheet regions (FaceKinds::sheets): every face of each of their
+// cells, in the directions that are not thin. No regions: every direction empty.
+void markSheetFaces(FlowBlock& b, const std::vector<mesh::SheetRegion>& sheets);
 
 // A block one cell thick in d is an extrusion when its two d-faces are equal (the same area
 // vectors, to 1e-12 relative): then no flux crosses them.

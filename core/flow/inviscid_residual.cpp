@@ -84,7 +84,8 @@ void InviscidResidual::fallBackToFirstOrder(const FlowBlock& b, long faces, long
   }
 }
 
-void InviscidResidual::callFlux(std::size_t faces, const double* const geometry[5]) {
+void InviscidResidual::callFlux(std::size_t faces, const double* const geometry[5],
+                                const std::uint8_t* sheet) {
   const FaceStates in{faces,
                       states_[0].data(),
                       states_[1].data(),
@@ -100,7 +101,8 @@ void InviscidResidual::callFlux(std::size_t faces, const double* const geometry[
                       geometry[1],
                       geometry[2],
                       geometry[3],
-                      geometry[4]};
+                      geometry[4],
+                      sheet};
   flux_.flux(gas_, in,
              FaceFluxes{fluxes_[0].data(), fluxes_[1].data(), fluxes_[2].data(), fluxes_[3].data(),
                         fluxes_[4].data()});
@@ -115,6 +117,7 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAlongLines(
   resize(faces);
   const mesh::FaceVectors& S = b.metrics.faces[a];
   const bool moving = !b.grid_flux[a].empty();
+  const std::vector<std::uint8_t>& sheets = b.sheet_face[std::size_t(a)];
   if (!moving) std::fill_n(vn_grid_.begin(), faces, 0.0);
   // The lines by hand, not by forEachLine: a lambda called from this AVX2 clone would be
   // compiled for the baseline (GCC's target_clones clone the function, not what it calls).
@@ -153,7 +156,7 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAlongLines(
       }
       const double* geometry[5] = {u[0].data() + face0, u[1].data() + face0, u[2].data() + face0,
                                    S.area.data() + face0, vn_grid_.data()};
-      callFlux(faces, geometry);
+      callFlux(faces, geometry, sheets.empty() ? nullptr : sheets.data() + face0);
       for (int v = 0; v < kVars; ++v) {
         double* r = b.R.v[v].data() + base;
         const double* F = fluxes_[v].data();
@@ -179,6 +182,7 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAcrossRows(
   const long s = b.stride[d];
   const bool far_rows = s * long(sizeof(double)) > 4096;
   const bool moving = !b.grid_flux[d].empty();
+  const std::vector<std::uint8_t>& sheets = b.sheet_face[std::size_t(d)];
   if (!moving) std::fill_n(vn_grid_.begin(), kRowBatch, 0.0);
   const Reconstruction& r = reconstruction_;
   for (long c = 0; c < b.cells[e]; ++c)
@@ -241,7 +245,7 @@ GUSTWB_VECTOR_KERNEL void InviscidResidual::computeAcrossRows(
         const double* geometry[5] = {u[0].data() + face0, u[1].data() + face0, u[2].data() + face0,
                                      S.area.data() + face0, vn_grid_.data()};
         std::swap(fluxes_, fluxes_below_);
-        callFlux(std::size_t(m), geometry);
+        callFlux(std::size_t(m), geometry, sheets.empty() ? nullptr : sheets.data() + face0);
         if (f == 0) continue;
         for (int v = 0; v < kVars; ++v) {
           double* R = b.R.v[v].data() + row - s;  // cell row f - 1

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include "flow/flow_block.hpp"
@@ -35,8 +36,9 @@ class InviscidResidual {
   // face f lies between cells left_of_face0 + f and right_of_face0 + f.
   void fallBackToFirstOrder(const FlowBlock& b, long faces, long left_of_face0,
                             long right_of_face0);
-  // The flux plugin over the first `faces` states, geometry = nx, ny, nz, area, vn_grid.
-  void callFlux(std::size_t faces, const double* const geometry[5]);
+  // The flux plugin over the first `faces` states, geometry = nx, ny, nz, area, vn_grid, and
+  // the faces' sheet flags (FaceStates::sheet; null: none).
+  void callFlux(std::size_t faces, const double* const geometry[5], const std::uint8_t* sheet);
   // The unit normals of b's faces, per direction (nx, ny, nz; the areas are the metrics'),
   // computed once a metrics (a moving grid makes new metrics, and with them new unit faces).
   const std::array<std::array<std::vector<double>, 3>, 3>& unitFaces(const FlowBlock& b);

@@ -21,7 +21,10 @@ FlowSolver::FlowSolver(std::vector<FlowBlock> blocks, const std::vector<FaceKind
       boundaries_(blocks_, kinds),
       freestream_(freestream),
       residual_(1, InviscidResidual(flux, GasModel{freestream.gamma}, reconstruction)),
-      lusgs_(1, LuSgs(freestream.gamma)) {}
+      lusgs_(1, LuSgs(freestream.gamma)) {
+  for (std::size_t bi = 0; bi < blocks_.size() && bi < kinds.size(); ++bi)
+    markSheetFaces(blocks_[bi], kinds[bi].sheets);
+}
 
 void FlowSolver::setParallel(int threads, const parallel::Ranks& ranks, std::vector<int> owner) {
   threads_ = parallel::BlockThreads(blockWork(), threads, ranks, std::move(owner));

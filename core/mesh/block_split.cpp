@@ -83,24 +83,32 @@ FaceKinds pieceKinds(const FaceKinds& parent, const std::array<std::size_t, 3>& 
                      const SplitPiece& piece) {
   FaceKinds out = parent;
   out.patches.clear();
+  out.sheets.clear();
   const auto& n = piece.block.points;
-  for (FacePatch p : parent.patches) {
-    const int d = p.face / 2;  // the face's normal direction
-    const bool on_parent_face =
-        p.face % 2 == 0
-            ? piece.offset[std::size_t(d)] == 0
-            : piece.offset[std::size_t(d)] + n[std::size_t(d)] == parent_points[std::size_t(d)];
-    if (!on_parent_face) continue;
+  // A patch or sheet region of a parent face moved into the piece's face cells and cut to
+  // them; false if the piece does not lie on that face or holds none of its cells. (A sheet
+  // region's rows are kept as they are: the splitter never cuts a wall's normal lines, along
+  // which they run.)
+  auto restrict = [&](int face, std::array<long, 2>& lo, std::array<long, 2>& hi) {
+    const int d = face / 2;  // the face's normal direction
+    const bool on_parent_face = face % 2 == 0 ? piece.offset[std::size_t(d)] == 0
+                                              : piece.offset[std::size_t(d)] + n[std::size_t(d)] ==
+                                                    parent_points[std::size_t(d)];
+    if (!on_parent_face) return false;
     bool empty = false;
     for (int t = 0; t < 2; ++t) {
       const std::size_t dir = std::size_t((d + 1 + t) % 3);
       const long shift = long(piece.offset[dir]), cells = long(n[dir]) - 1;
-      p.lo[std::size_t(t)] = std::max(0L, p.lo[std::size_t(t)] - shift);
-      p.hi[std::size_t(t)] = std::min(cells, p.hi[std::size_t(t)] - shift);
-      empty = empty || p.lo[std::size_t(t)] >= p.hi[std::size_t(t)];
+      lo[std::size_t(t)] = std::max(0L, lo[std::size_t(t)] - shift);
+      hi[std::size_t(t)] = std::min(cells, hi[std::size_t(t)] - shift);
+      empty = empty || lo[std::size_t(t)] >= hi[std::size_t(t)];
     }
-    if (!empty) out.patches.push_back(p);
-  }
+    return !empty;
+  };
+  for (FacePatch p : parent.patches)
+    if (restrict(p.face, p.lo, p.hi)) out.patches.push_back(p);
+  for (SheetRegion r : parent.sheets)
+    if (restrict(r.face, r.lo, r.hi)) out.sheets.push_back(r);
   return out;
 }
 

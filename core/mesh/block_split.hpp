@@ -29,8 +29,8 @@ std::vector<SplitPiece> splitBlocks(const std::vector<StructuredBlock>& blocks,
                                     std::array<bool, 3> splittable);
 
 // The kinds of a piece's faces from its parent's: the whole faces' kinds as they are, the
-// patches moved into the piece's face cells and cut to them (those of a parent face the piece
-// does not lie on dropped). parent_points: the parent block's point counts.
+// patches and sheet regions moved into the piece's face cells and cut to them (those of a parent
+// face the piece does not lie on dropped). parent_points: the parent block's point counts.
 FaceKinds pieceKinds(const FaceKinds& parent, const std::array<std::size_t, 3>& parent_points,
                      const SplitPiece& piece);
 

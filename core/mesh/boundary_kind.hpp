@@ -30,6 +30,16 @@ struct FacePatch {
   BoundaryKind kind = BoundaryKind::SlipWall;
 };
 
+// Where a grid source expects a captured vortex sheet: the `rows` layers of cells inward from
+// the face cells [lo, hi) of a face (as FacePatch), such as a C-grid's wake cut, the sheet
+// behind a wing's trailing edge lying across it. The flux schemes may treat the faces of those
+// cells apart (FaceStates::sheet, gustwb/flux_scheme.hpp).
+struct SheetRegion {
+  int face = 0;
+  std::array<long, 2> lo{0, 0}, hi{0, 0};
+  long rows = 0;
+};
+
 // The kinds of one block's faces: "imin" .. "kmax" -> kind for whole faces, and patches over
 // parts of them (a later patch over an earlier one, both over the whole face's kind). A face
 // cell that matches another face is an interface whatever it is given; one that matches none
@@ -37,6 +47,7 @@ struct FacePatch {
 struct FaceKinds : std::map<std::string, BoundaryKind> {
   using std::map<std::string, BoundaryKind>::map;
   std::vector<FacePatch> patches;
+  std::vector<SheetRegion> sheets;  // not kinds: where the vortex sheets are expected
 
   // The kinds of the block coarsened by 2 in every direction (a multigrid level): each patch's
   // range halved, so that a coarse face cell takes the patch of its first fine one.
@@ -47,6 +58,15 @@ struct FaceKinds : std::map<std::string, BoundaryKind> {
         p.lo[std::size_t(t)] /= 2;
         p.hi[std::size_t(t)] = (p.hi[std::size_t(t)] + 1) / 2;
       }
+    // A sheet's region the same, and its depth too, rounded up (a coarse cell any of whose fine
+    // ones is in it).
+    for (auto& r : c.sheets) {
+      for (int t = 0; t < 2; ++t) {
+        r.lo[std::size_t(t)] /= 2;
+        r.hi[std::size_t(t)] = (r.hi[std::size_t(t)] + 1) / 2;
+      }
+      r.rows = (r.rows + 1) / 2;
+    }
     return c;
   }
 };

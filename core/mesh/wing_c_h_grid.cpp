@@ -226,6 +226,13 @@ GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& s) 
   FaceKinds kinds{{"imin", BoundaryKind::FarField}, {"imax", BoundaryKind::FarField},
                   {"jmin", BoundaryKind::SlipWall}, {"jmax", BoundaryKind::FarField},
                   {"kmin", BoundaryKind::Symmetry}, {"kmax", BoundaryKind::FarField}};
+  if (s.wake_sheet_rows > 0) {
+    // The trailing vortex sheet lies across the two wake cuts (jmin's face cells, which run
+    // (k, i)), over the whole span.
+    const long rows = long(std::min(s.wake_sheet_rows, n_normal));
+    kinds.sheets.push_back({2, {0, 0}, {long(nk - 1), long(n_wake)}, rows});
+    kinds.sheets.push_back({2, {0, long(n_wake + n_section)}, {long(nk - 1), long(ni - 1)}, rows});
+  }
   if (wrap) {
     for (std::size_t n = 0; n < b.x.size(); ++n) {
       const Eigen::Vector3d p = wrap->physical({b.x[n], b.y[n], b.z[n]});

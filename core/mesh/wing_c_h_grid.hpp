@@ -53,6 +53,9 @@ struct WingGridSettings {
   double far_field_follow = 0.0;       // c_grid_plane.hpp, from the root section
   double wake_spacing_ratio = 1.0;     // c_grid_plane.hpp
   double orthogonal_wall_root_chords = 0.0;
+  // Cells on each side of the wake cuts, counted from the cut on every level, where the
+  // trailing vortex sheet is captured (FaceKinds::sheets; 0: none).
+  std::size_t wake_sheet_rows = 0;
 };
 
 // The wing's grid [m]: one block (two for a full model), its walls the components "wing" and

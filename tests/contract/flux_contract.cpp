@@ -4,10 +4,13 @@
 // strong shocks and near vacuum, a clear error for a negative density or pressure, batch and
 // single-face evaluation equal. States are random but seeded, so every run tests the same.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <random>
 #include <thread>
+#include <vector>
 
 #include "contract_checks.hpp"
 #include "gustwb/euler_flux.hpp"
@@ -170,6 +173,15 @@ TEST_P(FluxContract, NegativeDensityOrPressureIsAClearError) {
       ThrowsMessage<Error>(HasSubstr("p_r = -0.1")));
 }
 
+// A batch of n faces from 15 columns: rho, u, v, w, p left, the same right, nx, ny, nz, area,
+// vn_grid.
+FaceStates faceStates(const std::vector<double>* b, std::size_t n) {
+  return FaceStates{n,           b[0].data(),  b[1].data(),  b[2].data(),  b[3].data(),
+                    b[4].data(), b[5].data(),  b[6].data(),  b[7].data(),  b[8].data(),
+                    b[9].data(), b[10].data(), b[11].data(), b[12].data(), b[13].data(),
+                    b[14].data()};
+}
+
 TEST_P(FluxContract, BatchEqualsFaceByFaceAndScalesWithArea) {
   auto s = make();
   std::mt19937 g(5);
@@ -190,11 +202,8 @@ TEST_P(FluxContract, BatchEqualsFaceByFaceAndScalesWithArea) {
     for (int c = 0; c < 15; ++c) b[c][k] = values[c];
   }
   std::vector<double> m(n), mx(n), my(n), mz(n), e(n);
-  const FaceStates in{n,           b[0].data(),  b[1].data(),  b[2].data(),  b[3].data(),
-                      b[4].data(), b[5].data(),  b[6].data(),  b[7].data(),  b[8].data(),
-                      b[9].data(), b[10].data(), b[11].data(), b[12].data(), b[13].data(),
-                      b[14].data()};
-  s->flux(GasModel{kGamma}, in, FaceFluxes{m.data(), mx.data(), my.data(), mz.data(), e.data()});
+  s->flux(GasModel{kGamma}, faceStates(b, n),
+          FaceFluxes{m.data(), mx.data(), my.data(), mz.data(), e.data()});
   // To the bit where the compiler has no fused multiply-add. Where it has (-march=native on a
   // machine with FMA) GCC fuses a vectorised loop's body and its scalar remainder differently,
   // so a face alone and the same face inside a batch round differently, and the flux difference
@@ -215,6 +224,48 @@ TEST_P(FluxContract, BatchEqualsFaceByFaceAndScalesWithArea) {
     EXPECT_TRUE(same(m[k], one[0] * area)) << m[k] << " against " << one[0] * area;
     EXPECT_TRUE(same(e[k], one[4] * area)) << e[k] << " against " << one[4] * area;
   }
+}
+
+// FaceStates::sheet: faces flagged as a vortex sheet's may be given more dissipation, but a
+// batch whose flags are all 0 is the batch without flags, bit for bit (a block with sheet
+// regions passes its flags with every batch), and a flagged face with the same state on both
+// sides still has the exact flux (dissipation acts on jumps only).
+TEST_P(FluxContract, SheetFlagsChangeOnlyTheFlaggedFacesDissipation) {
+  auto s = make();
+  std::mt19937 g(9);
+  const std::size_t n = 64;
+  std::vector<double> b[15];
+  for (auto& v : b) v.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const Primitive l = randomState(g), r = k % 2 == 0 ? l : randomState(g);
+    const Face f = randomFace(g);
+    const double values[] = {l.rho, l.u, l.v,  l.w,  l.p,  r.rho, r.u,  r.v,
+                             r.w,   r.p, f.nx, f.ny, f.nz, 1.0,   f.v_g};
+    for (int c = 0; c < 15; ++c) b[c][k] = values[c];
+  }
+  auto evaluate = [&](const std::uint8_t* sheet) {
+    std::array<std::vector<double>, 5> out;
+    for (auto& v : out) v.assign(n, 0.0);
+    FaceStates in = faceStates(b, n);
+    in.sheet = sheet;
+    s->flux(GasModel{kGamma}, in,
+            FaceFluxes{out[0].data(), out[1].data(), out[2].data(), out[3].data(), out[4].data()});
+    return out;
+  };
+  const std::vector<std::uint8_t> none(n, 0), all(n, 1);
+  const auto plain = evaluate(nullptr);
+  const auto zeros = evaluate(none.data());
+  const auto flagged = evaluate(all.data());
+  for (std::size_t k = 0; k < n; ++k)
+    for (int q = 0; q < 5; ++q) {
+      EXPECT_EQ(zeros[std::size_t(q)][k], plain[std::size_t(q)][k]) << "face " << k << " q " << q;
+      EXPECT_TRUE(std::isfinite(flagged[std::size_t(q)][k])) << "face " << k << " q " << q;
+      if (k % 2 == 0) {  // the same state on both sides: the exact flux, flagged or not
+        EXPECT_NEAR(flagged[std::size_t(q)][k], plain[std::size_t(q)][k],
+                    1e-12 * std::max(1.0, std::abs(plain[std::size_t(q)][k])))
+            << "face " << k << " q " << q;
+      }
+    }
 }
 
 // parallel.threads: one scheme object serves every thread's blocks at once (flux_scheme.hpp), so

@@ -1,6 +1,8 @@
 // The two halves of Harten's entropy fix in Roe's flux (gustwb/euler_flux.hpp): on the acoustic
 // waves always, on the entropy and shear waves in inviscid flow only.
+#include <array>
 #include <cmath>
+#include <cstdint>
 
 #include <gtest/gtest.h>
 
@@ -48,6 +50,29 @@ TEST(EntropyFix, TheAcousticFixActsInViscousFlowToo) {
   const Conserved unfixed = roeFlux(l, r, f, kGamma, EntropyFix{0.0, 0.0});
   for (int k = 0; k < 5; ++k) EXPECT_EQ(viscous[k], inviscid[k]) << k;
   EXPECT_GT(std::abs(inviscid[0] - unfixed[0]), 1e-3);  // the fix changed the mass flux
+}
+
+// FaceStates::sheet: on a face flagged as a vortex sheet's the shear wave at rest is damped by
+// entropy_fix_sheet's delta instead of entropy_fix_linear's, in inviscid flow only.
+TEST(EntropyFix, ASheetsFaceDampsTheShearWaveAtRestByTheSheetsDelta) {
+  auto batch = [](const EntropyFix& fix) {
+    const double rho[] = {1.0, 1.0}, u_l[] = {0.3, 0.3}, u_r[] = {0.5, 0.5}, zero[] = {0.0, 0.0},
+                 p[] = {1.0 / kGamma, 1.0 / kGamma}, nz[] = {1.0, 1.0}, area[] = {1.0, 1.0};
+    const std::uint8_t sheet[] = {0, 1};
+    FaceStates in{2, rho, u_l, zero, zero, p, rho, u_r, zero, zero, p, zero, zero, nz, area, zero};
+    in.sheet = sheet;
+    std::array<std::array<double, 2>, 5> F{};
+    roeFluxes(in, FaceFluxes{F[0].data(), F[1].data(), F[2].data(), F[3].data(), F[4].data()},
+              kGamma, fix, "test");
+    return F;
+  };
+  const double a = std::sqrt(0.4 * (2.5 + 0.085 - 0.08));  // as above
+  const auto inviscid = batch(EntropyFix{0.1, 0.1, 0.3}.in(GasModel{kGamma, false}));
+  EXPECT_NEAR(inviscid[1][0], -0.5 * (0.05 * a) * 0.2, 1e-15);  // delta = 0.1 a
+  EXPECT_NEAR(inviscid[1][1], -0.5 * (0.15 * a) * 0.2, 1e-15);  // delta = 0.3 a
+  const auto viscous = batch(EntropyFix{0.1, 0.1, 0.3}.in(GasModel{kGamma, true}));
+  EXPECT_EQ(viscous[1][0], 0.0);
+  EXPECT_EQ(viscous[1][1], 0.0);
 }
 
 }  // namespace

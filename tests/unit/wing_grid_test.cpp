@@ -6,7 +6,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "flow/boundaries.hpp"
@@ -344,6 +346,70 @@ TEST(WingBodyGrid, ValidCellsAtSweepsOf0To70DegAndThicknessOf3To12Percent) {
       const auto q = gridQuality(grid.blocks, {{false, false, false}});
       EXPECT_GT(q.smallest_volume.value, 0.0);
     }
+}
+
+// wake_sheet_rows: the cells of the trailing vortex sheet, the first rows of cells on each side
+// of the wake cuts over the whole span; their faces in every direction are flagged for the flux
+// (flow::markSheetFaces), on every multigrid level and in every piece of a split grid.
+TEST(WingCHGrid, TheVortexSheetsCellsLieAlongTheWakeCutsOnEveryLevelAndPiece) {
+  WingGridSettings s;
+  s.cells_section = 32;
+  s.level = 1;  // 96 x 32 x 48 cells: 16 on each wake cut, 64 round the section
+  s.wall_spacing_fine = 1e-3;
+  s.wake_sheet_rows = 3;
+  const GridSet grid = wingCHGrid(taperedWing(30.0, 0.1, SectionShape::Naca4), s);
+  const StructuredBlock& b = grid.blocks.front();
+  const auto& sheets = grid.kinds.front().sheets;
+  ASSERT_EQ(sheets.size(), 2u);
+  // jmin's face cells run (k, i): the lower wake cut's i = 0..15 and the upper's 80..95.
+  EXPECT_EQ(sheets[0].face, 2);
+  EXPECT_EQ(sheets[0].lo, (std::array<long, 2>{0, 0}));
+  EXPECT_EQ(sheets[0].hi, (std::array<long, 2>{48, 16}));
+  EXPECT_EQ(sheets[1].lo, (std::array<long, 2>{0, 80}));
+  EXPECT_EQ(sheets[1].hi, (std::array<long, 2>{48, 96}));
+  EXPECT_EQ(sheets[0].rows, 3);
+  // They are the cut's: each lower face point coincides with its upper partner across it.
+  for (std::size_t k : {std::size_t(0), std::size_t(24), std::size_t(48)})
+    for (std::size_t i = 0; i <= 16; ++i)
+      EXPECT_LT((b.point(i, 0, k) - b.point(96 - i, 0, k)).norm(), 1e-12) << i << " " << k;
+  EXPECT_GT((b.point(32, 0, 0) - b.point(64, 0, 0)).norm(), 1e-2);  // the wing: no cut
+
+  // The faces of 2 x 16 x 48 x 3 cells: along j four faces a column (the cut and three more),
+  // along i 17 a row, along k 49 a column.
+  flow::FlowBlock fb = flow::makeFlowBlock(b);
+  flow::markSheetFaces(fb, sheets);
+  auto flagged = [](const std::vector<std::uint8_t>& v) {
+    return std::count(v.begin(), v.end(), std::uint8_t(1));
+  };
+  EXPECT_EQ(flagged(fb.sheet_face[1]), 2 * 16 * 48 * 4);
+  EXPECT_EQ(flagged(fb.sheet_face[0]), 2 * 17 * 3 * 48);
+  EXPECT_EQ(flagged(fb.sheet_face[2]), 2 * 16 * 3 * 49);
+  EXPECT_EQ(fb.sheet_face[1][fb.metrics.faces[1].index(15, 3, 10)], 1);
+  EXPECT_EQ(fb.sheet_face[1][fb.metrics.faces[1].index(15, 4, 10)], 0);  // beyond the rows
+  EXPECT_EQ(fb.sheet_face[1][fb.metrics.faces[1].index(16, 0, 10)], 0);  // the wall
+
+  // A multigrid level halves the region and its rows (rounded up); without rows, none.
+  const FaceKinds coarse = grid.kinds.front().coarsened();
+  EXPECT_EQ(coarse.sheets[1].lo, (std::array<long, 2>{0, 40}));
+  EXPECT_EQ(coarse.sheets[1].hi, (std::array<long, 2>{24, 48}));
+  EXPECT_EQ(coarse.sheets[1].rows, 2);
+  s.wake_sheet_rows = 0;
+  EXPECT_TRUE(wingCHGrid(taperedWing(30.0, 0.1, SectionShape::Naca4), s).kinds[0].sheets.empty());
+
+  // Split (never across j): the pieces' regions hold the whole's cells, each inside its piece.
+  const auto pieces = splitBlocks(grid.blocks, 30000, 8, {true, false, true});
+  ASSERT_GE(pieces.size(), 6u);
+  long cells = 0;
+  for (const auto& p : pieces) {
+    const FaceKinds k = pieceKinds(grid.kinds[p.parent], b.points, p);
+    for (const SheetRegion& r : k.sheets) {
+      EXPECT_EQ(r.face, 2);
+      EXPECT_LE(r.hi[0], long(p.block.points[2]) - 1) << p.block.name;
+      EXPECT_LE(r.hi[1], long(p.block.points[0]) - 1) << p.block.name;
+      cells += (r.hi[0] - r.lo[0]) * (r.hi[1] - r.lo[1]) * r.rows;
+    }
+  }
+  EXPECT_EQ(cells, 2 * 16 * 48 * 3);
 }
 
 TEST(BlockSplit, PiecesAreBoundedWholeForMultigridAndMatchAgain) {

@@ -119,10 +119,16 @@ inline double fixedAbs(double lambda, double delta, double inv_delta) {
 // the faces along the wall have U near 0, and delta there would be a numerical viscosity of
 // about 0.1 a against the physical 1 / (Re h): skin friction at M 0.2 came out 9-18 % high
 // with it (tests/verification/flat_plate), so with viscous terms the linear waves keep |U|.
+// A wing's trailing vortex sheet, captured on a few cells of its wake, wants more: the faces of
+// the cells where the grid expects it (FaceStates::sheet) take delta = sheet (|U| + a). With 0.1
+// there the ONERA M6's medium grid stalls near 5.5 orders, its largest residual in the sheet's
+// cells; with 0.3 there it falls 8 (docs/onera_m6_results.md), its loads unchanged to 4 digits.
 struct EntropyFix {
   double acoustic = 0.1, linear = 0.1;
+  double sheet = 0.3;  // the linear waves' on the faces of a vortex sheet (FaceStates::sheet)
 
-  // A scheme's two parameters for it, entropy_fix and entropy_fix_linear, and their values.
+  // A scheme's three parameters for it, entropy_fix, entropy_fix_linear and entropy_fix_sheet,
+  // and their values.
   static void declare(ParamSchema& s) {
     s.real("entropy_fix")
         .unit("-")
@@ -140,12 +146,25 @@ struct EntropyFix {
         .doc(
             "The same on the entropy and shear waves, in inviscid flow only (with viscous "
             "terms they keep |U|, as a boundary layer needs)");
+    s.real("entropy_fix_sheet")
+        .unit("-")
+        .byDefault(0.3)
+        .atLeast(0.0)
+        .atMost(1.0)
+        .doc(
+            "entropy_fix_linear on the faces of the cells where the grid expects a captured "
+            "vortex sheet (wing_c_h's wake_sheet_rows), in inviscid flow only: the ONERA M6 "
+            "Euler medium level, stalled near 5.5 orders with 0.1 there, falls 8 with 0.3");
   }
   static EntropyFix read(const ParamSet& p) {
-    return {p.real("entropy_fix"), p.real("entropy_fix_linear")};
+    return {p.real("entropy_fix"), p.real("entropy_fix_linear"), p.real("entropy_fix_sheet")};
   }
   // The fix in this gas: no linear fix in a viscous flow.
-  EntropyFix in(const GasModel& gas) const { return {acoustic, gas.viscous ? 0.0 : linear}; }
+  EntropyFix in(const GasModel& gas) const {
+    return {acoustic, gas.viscous ? 0.0 : linear, gas.viscous ? 0.0 : sheet};
+  }
+  // The fix of a face: on a sheet's face the linear waves take `sheet` (a select).
+  EntropyFix onSheet(bool on) const { return {acoustic, on ? sheet : linear, sheet}; }
 };
 
 // Roe's flux, F = (F_L + F_R) / 2 - sum |lambda_k| alpha_k r_k / 2, with the entropy fix.
@@ -224,17 +243,16 @@ inline void forEachFace(const FaceStates& in, const FaceFluxes& out, const char*
   }
 }
 
-// Roe's flux over a whole batch, as forEachFace with roeFlux but in one loop without branches
-// (selects only) that the compiler vectorises: the admissibility of the states is gathered
-// over the batch and checked once after it. The common path of the Roe and HLLEW plugins.
-// Always inlined, so that a plugin's GUSTWB_VECTOR_KERNEL clones (gustwb/vector_kernel.hpp)
-// compile it for their own instruction set: called, it is the baseline one's in every clone.
-[[gnu::always_inline]] inline void roeFluxes(const FaceStates& in, const FaceFluxes& out,
-                                             double gamma, const EntropyFix& fix,
-                                             const char* scheme) {
+// The batch loop of roeFluxes; with sheet flags (FaceStates::sheet) each face's linear fix is
+// selected from them, without (the common case) the loop reads none.
+template <bool with_sheets>
+[[gnu::always_inline]] inline void roeFluxLoop(const FaceStates& in, const FaceFluxes& out,
+                                               double gamma, const EntropyFix& fix,
+                                               const char* scheme) {
   const double *rho_l = in.rho_l, *u_l = in.u_l, *v_l = in.v_l, *w_l = in.w_l, *p_l = in.p_l;
   const double *rho_r = in.rho_r, *u_r = in.u_r, *v_r = in.v_r, *w_r = in.w_r, *p_r = in.p_r;
   const double *nx = in.nx, *ny = in.ny, *nz = in.nz, *area = in.area, *vn_grid = in.vn_grid;
+  const std::uint8_t* sheet = in.sheet;
   // The outputs through locals too: read through `out` the loop runs 5 % slower.
   double *mass = out.mass, *momentum_x = out.momentum_x, *momentum_y = out.momentum_y,
          *momentum_z = out.momentum_z, *energy = out.energy;
@@ -247,7 +265,7 @@ inline void forEachFace(const FaceStates& in, const FaceFluxes& out, const char*
     const Primitive r{rho_r[k], u_r[k], v_r[k], w_r[k], p_r[k]};
     inadmissible += (l.rho > 0.0 && l.p > 0.0 && r.rho > 0.0 && r.p > 0.0) ? 0.0 : 1.0;
     const Face f{nx[k], ny[k], nz[k], vn_grid[k]};
-    const Conserved F = roeFlux(l, r, f, gamma, fix);
+    const Conserved F = roeFlux(l, r, f, gamma, with_sheets ? fix.onSheet(sheet[k] != 0) : fix);
     mass[k] = F[0] * area[k];
     momentum_x[k] = F[1] * area[k];
     momentum_y[k] = F[2] * area[k];
@@ -255,6 +273,20 @@ inline void forEachFace(const FaceStates& in, const FaceFluxes& out, const char*
     energy[k] = F[4] * area[k];
   }
   if (inadmissible != 0.0) throwInadmissibleFace(in, scheme);
+}
+
+// Roe's flux over a whole batch, as forEachFace with roeFlux but in one loop without branches
+// (selects only) that the compiler vectorises: the admissibility of the states is gathered
+// over the batch and checked once after it. The common path of the Roe and HLLEW plugins.
+// Always inlined, so that a plugin's GUSTWB_VECTOR_KERNEL clones (gustwb/vector_kernel.hpp)
+// compile it for their own instruction set: called, it is the baseline one's in every clone.
+[[gnu::always_inline]] inline void roeFluxes(const FaceStates& in, const FaceFluxes& out,
+                                             double gamma, const EntropyFix& fix,
+                                             const char* scheme) {
+  if (in.sheet)
+    roeFluxLoop<true>(in, out, gamma, fix, scheme);
+  else
+    roeFluxLoop<false>(in, out, gamma, fix, scheme);
 }
 
 }  // namespace gustwb::euler

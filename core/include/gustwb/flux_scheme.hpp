@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "gustwb/export.hpp"
 #include "gustwb/plugin.hpp"
@@ -31,6 +32,11 @@ struct FaceStates {
   const double *nx, *ny, *nz;                   // unit normal, pointing from left to right
   const double* area;                           // face area [c^2]
   const double* vn_grid;  // normal velocity of the face, grid motion minus gust [V_inf]
+  // 1 where the face is a cell's of a region where the grid source expects a captured vortex
+  // sheet (a wing's wake, mesh::SheetRegion), else 0; null when the batch has none. A scheme
+  // may give those faces the dissipation the sheet needs to converge (the Roe-type schemes'
+  // entropy_fix_sheet, gustwb/euler_flux.hpp) or ignore it.
+  const std::uint8_t* sheet = nullptr;
 };
 
 struct FaceFluxes {

@@ -19,7 +19,7 @@
 #include "gustwb/export.hpp"
 #include "gustwb/plugin.hpp"
 
-#define GUSTWB_PLUGIN_ABI 7u
+#define GUSTWB_PLUGIN_ABI 8u
 
 #define GUSTWB_STRINGIFY_(x) #x
 #define GUSTWB_STRINGIFY(x) GUSTWB_STRINGIFY_(x)

@@ -21,9 +21,14 @@
 // logarithms (hllewFluxes) decides without one. The paper gives the idea,
 // not the function: this ramp and its defaults are gustwb's choice.
 //
-//   flux: {plugin: hllew, entropy_switch: 0.01, entropy_fix: 0.1, entropy_fix_linear: 0.1}
+// On the faces of a region where the grid expects a captured vortex sheet (FaceStates::sheet)
+// the Roe part's linear waves take entropy_fix_sheet instead of entropy_fix_linear.
+//
+//   flux: {plugin: hllew, entropy_switch: 0.01, entropy_fix: 0.1, entropy_fix_linear: 0.1,
+//          entropy_fix_sheet: 0.3}
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "gustwb/euler_flux.hpp"
 #include "gustwb/flux_scheme.hpp"
@@ -108,7 +113,7 @@ class Hllew final : public gustwb::FluxScheme {
         const Face f{b.nx[m], b.ny[m], b.nz[m], b.vn_grid[m]};
         const Conserved fl = exactFlux(l, f, gamma), fr = exactFlux(r, f, gamma);
         const RoeWaves w = roeWaves(l, r, f, gamma);
-        const Conserved roe = roeFlux(fl, fr, w, fix);
+        const Conserved roe = roeFlux(fl, fr, w, fix.onSheet(b.sheet[m] != 0));
         const SignalSpeeds s = einfeldtSpeeds(l, r, f, gamma, w);
         const Conserved hlle = hlleFlux(fl, fr, conserved(l, gamma), conserved(r, gamma), s);
         const double restore = s.plus * s.minus / (s.plus - s.minus) * w.a / (w.a + std::abs(w.U));
@@ -137,6 +142,7 @@ class Hllew final : public gustwb::FluxScheme {
     double rho_l[kChunk], u_l[kChunk], v_l[kChunk], w_l[kChunk], p_l[kChunk];
     double rho_r[kChunk], u_r[kChunk], v_r[kChunk], w_r[kChunk], p_r[kChunk];
     double nx[kChunk], ny[kChunk], nz[kChunk], vn_grid[kChunk], area[kChunk], theta[kChunk];
+    std::uint8_t sheet[kChunk];
     double flux[5][kChunk];
     void add(const gustwb::FaceStates& in, std::size_t k, double t) {
       face[n] = k;
@@ -146,6 +152,7 @@ class Hllew final : public gustwb::FluxScheme {
       p_r[n] = in.p_r[k];
       nx[n] = in.nx[k], ny[n] = in.ny[k], nz[n] = in.nz[k], vn_grid[n] = in.vn_grid[k];
       area[n] = in.area[k], theta[n] = t;
+      sheet[n] = in.sheet ? in.sheet[k] : 0;
       ++n;
     }
   };

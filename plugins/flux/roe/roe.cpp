@@ -5,9 +5,10 @@
 // with Harten's entropy fix: |lambda| < delta is replaced by (lambda^2 + delta^2) / (2 delta),
 // delta = entropy_fix (|U| + a) of Roe's average state on the acoustic waves, and
 // entropy_fix_linear (|U| + a) on the entropy and shear waves in inviscid flow only
-// (gustwb/euler_flux.hpp says why).
+// (gustwb/euler_flux.hpp says why), entropy_fix_sheet (|U| + a) instead on the faces of a region
+// where the grid expects a captured vortex sheet (FaceStates::sheet).
 //
-//   flux: {plugin: roe, entropy_fix: 0.1, entropy_fix_linear: 0.1}
+//   flux: {plugin: roe, entropy_fix: 0.1, entropy_fix_linear: 0.1, entropy_fix_sheet: 0.3}
 #include "gustwb/euler_flux.hpp"
 #include "gustwb/flux_scheme.hpp"
 #include "gustwb/plugin_abi.hpp"
