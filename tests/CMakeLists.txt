@@ -300,12 +300,13 @@ foreach(wf IN ITEMS onera_m6_euler supersonic_rectangular_wing sst_cruise_m09 ss
   endif()
   add_coarse_workflow_tests(${wf} ${extra})
 endforeach()
-# ONERA M6, coarse (30720 cells): six orders, and the loads of this level (a regression: CL
-# 0.2516, CD 0.0349 when written; within 1 % and 3 %). Its Cp cuts, the Cp plots over the
-# measured taps and the quality report are written.
+# ONERA M6, coarse (30720 cells): the trailing vortex sheet's cells (wake_sheet_rows 3: 3 rows of
+# the 2 x 8 wake cells over the 24 span cells), six orders or more, and the loads of this level (a
+# regression: CL 0.2516, CD 0.0349 when written; within 1 % and 3 %). Its Cp cuts, the Cp plots
+# over the measured taps and the quality report are written.
 set_tests_properties(workflow.run.onera_m6_euler.coarse PROPERTIES
   PASS_REGULAR_EXPRESSION
-    "steady solution: [0-9]+ iterations, residual fell [6-9][.][0-9][0-9] orders; CL = 0[.](249[1-9]|25[0-3][0-9]|254[01]), CD = 0[.]0(33[89]|3[4-5][0-9])"
+    "the trailing vortex sheet's 1152 cells.*steady solution: [0-9]+ iterations, residual fell [6-9][.][0-9][0-9] orders; CL = 0[.](249[1-9]|25[0-3][0-9]|254[01]), CD = 0[.]0(33[89]|3[4-5][0-9])"
   FAIL_REGULAR_EXPRESSION "error")
 # The M6's pressures against the taps, station by station (shock positions, Cp RMS): a tool run by
 # hand on the medium and fine levels (their figures are in the closing notes), not a ctest: the
@@ -321,6 +322,7 @@ add_test(NAME workflow.files.onera_m6_euler.coarse
 set_tests_properties(workflow.files.onera_m6_euler.coarse PROPERTIES
   DEPENDS workflow.run.onera_m6_euler.coarse
   PASS_REGULAR_EXPRESSION "0[.]9900,1[.]18434,.*upper.*largest aspect ratio")
+
 # ONERA M6 with thin-layer Navier-Stokes and Baldwin-Lomax, coarse, 300 cycles: the viscous 3D
 # path runs (the grid's lines leave the wall along its normal; before the slit beyond the tip took
 # the tip section's normals, its cells next to the tip folded here).
