@@ -47,9 +47,9 @@ aerodynamics:
     wake_sheet_rows: 3             # the trailing vortex sheet's cells, the flux's entropy_fix_sheet
   flux:
     plugin: hllew
-  steady_iterations: 900           # W-cycles; the loads hold 4 digits after 200
+  steady_iterations: 1200          # W-cycles; the loads hold 4 digits after 200
   multigrid_levels: 4
-  residual_drop: 8                 # medium: 783 cycles (wake_sheet_rows; without, it stalls)
+  residual_drop: 8                 # medium: 881 cycles (wake_sheet_rows; without, it stalls)
   cfl: 50
   loads:
     section_eta: [0.20, 0.44, 0.65, 0.80, 0.90, 0.96, 0.99]

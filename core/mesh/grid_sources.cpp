@@ -233,7 +233,7 @@ ParamSchema gridSchema() {
           "wing_c_h: cells on each side of the wake cuts, counted from the cut on every level, "
           "where the trailing vortex sheet is captured; the flux schemes' entropy_fix_sheet "
           "acts on their faces (0: none). At 3 the ONERA M6 Euler medium level falls 8 orders "
-          "in 783 W-cycles, where without it it stalls near 5.5");
+          "in 881 W-cycles, where without it it stalls near 5.5");
   s.integer("cells_normal")
       .appliesWith("generator", {"wing_c_h"})
       .unit("-")

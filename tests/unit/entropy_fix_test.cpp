@@ -55,7 +55,7 @@ TEST(EntropyFix, TheAcousticFixActsInViscousFlowToo) {
 // FaceStates::sheet: on a face flagged as a vortex sheet's the shear wave at rest is damped by
 // entropy_fix_sheet's delta instead of entropy_fix_linear's, in inviscid flow only.
 TEST(EntropyFix, ASheetsFaceDampsTheShearWaveAtRestByTheSheetsDelta) {
-  auto batch = [](const EntropyFix& fix) {
+  auto batch = [](const EntropyFix& fix, const EntropyFix& on_sheet) {
     const double rho[] = {1.0, 1.0}, u_l[] = {0.3, 0.3}, u_r[] = {0.5, 0.5}, zero[] = {0.0, 0.0},
                  p[] = {1.0 / kGamma, 1.0 / kGamma}, nz[] = {1.0, 1.0}, area[] = {1.0, 1.0};
     const std::uint8_t sheet[] = {0, 1};
@@ -63,14 +63,17 @@ TEST(EntropyFix, ASheetsFaceDampsTheShearWaveAtRestByTheSheetsDelta) {
     in.sheet = sheet;
     std::array<std::array<double, 2>, 5> F{};
     roeFluxes(in, FaceFluxes{F[0].data(), F[1].data(), F[2].data(), F[3].data(), F[4].data()},
-              kGamma, fix, "test");
+              kGamma, fix, on_sheet, "test");
     return F;
   };
   const double a = std::sqrt(0.4 * (2.5 + 0.085 - 0.08));  // as above
-  const auto inviscid = batch(EntropyFix{0.1, 0.1, 0.3}.in(GasModel{kGamma, false}));
+  const GasModel inviscid_gas{kGamma, false}, viscous_gas{kGamma, true};
+  const auto inviscid =
+      batch(EntropyFix{0.1, 0.1}.in(inviscid_gas), EntropyFix{0.1, 0.3}.in(inviscid_gas));
   EXPECT_NEAR(inviscid[1][0], -0.5 * (0.05 * a) * 0.2, 1e-15);  // delta = 0.1 a
   EXPECT_NEAR(inviscid[1][1], -0.5 * (0.15 * a) * 0.2, 1e-15);  // delta = 0.3 a
-  const auto viscous = batch(EntropyFix{0.1, 0.1, 0.3}.in(GasModel{kGamma, true}));
+  const auto viscous =
+      batch(EntropyFix{0.1, 0.1}.in(viscous_gas), EntropyFix{0.1, 0.3}.in(viscous_gas));
   EXPECT_EQ(viscous[1][0], 0.0);
   EXPECT_EQ(viscous[1][1], 0.0);
 }

@@ -125,7 +125,6 @@ inline double fixedAbs(double lambda, double delta, double inv_delta) {
 // cells; with 0.3 there it falls 8 (docs/onera_m6_results.md), its loads unchanged to 4 digits.
 struct EntropyFix {
   double acoustic = 0.1, linear = 0.1;
-  double sheet = 0.3;  // the linear waves' on the faces of a vortex sheet (FaceStates::sheet)
 
   // A scheme's three parameters for it, entropy_fix, entropy_fix_linear and entropy_fix_sheet,
   // and their values.
@@ -157,14 +156,16 @@ struct EntropyFix {
             "Euler medium level, stalled near 5.5 orders with 0.1 there, falls 8 with 0.3");
   }
   static EntropyFix read(const ParamSet& p) {
-    return {p.real("entropy_fix"), p.real("entropy_fix_linear"), p.real("entropy_fix_sheet")};
+    return {p.real("entropy_fix"), p.real("entropy_fix_linear")};
+  }
+  // The fix on the faces of a vortex sheet (FaceStates::sheet): entropy_fix_sheet on the linear
+  // waves. (A fix of its own, not a third member: a larger EntropyFix slowed the HLLEW batch of
+  // the M6 wing by 2-3 %, flags or none.)
+  static EntropyFix readSheet(const ParamSet& p) {
+    return {p.real("entropy_fix"), p.real("entropy_fix_sheet")};
   }
   // The fix in this gas: no linear fix in a viscous flow.
-  EntropyFix in(const GasModel& gas) const {
-    return {acoustic, gas.viscous ? 0.0 : linear, gas.viscous ? 0.0 : sheet};
-  }
-  // The fix of a face: on a sheet's face the linear waves take `sheet` (a select).
-  EntropyFix onSheet(bool on) const { return {acoustic, on ? sheet : linear, sheet}; }
+  EntropyFix in(const GasModel& gas) const { return {acoustic, gas.viscous ? 0.0 : linear}; }
 };
 
 // Roe's flux, F = (F_L + F_R) / 2 - sum |lambda_k| alpha_k r_k / 2, with the entropy fix.
@@ -243,12 +244,12 @@ inline void forEachFace(const FaceStates& in, const FaceFluxes& out, const char*
   }
 }
 
-// The batch loop of roeFluxes; with sheet flags (FaceStates::sheet) each face's linear fix is
-// selected from them, without (the common case) the loop reads none.
+// The batch loop of roeFluxes; with sheet flags (FaceStates::sheet) each face's fix is
+// selected from them (fix or on_sheet), without (the common case) the loop reads none.
 template <bool with_sheets>
 [[gnu::always_inline]] inline void roeFluxLoop(const FaceStates& in, const FaceFluxes& out,
                                                double gamma, const EntropyFix& fix,
-                                               const char* scheme) {
+                                               const EntropyFix& on_sheet, const char* scheme) {
   const double *rho_l = in.rho_l, *u_l = in.u_l, *v_l = in.v_l, *w_l = in.w_l, *p_l = in.p_l;
   const double *rho_r = in.rho_r, *u_r = in.u_r, *v_r = in.v_r, *w_r = in.w_r, *p_r = in.p_r;
   const double *nx = in.nx, *ny = in.ny, *nz = in.nz, *area = in.area, *vn_grid = in.vn_grid;
@@ -265,7 +266,15 @@ template <bool with_sheets>
     const Primitive r{rho_r[k], u_r[k], v_r[k], w_r[k], p_r[k]};
     inadmissible += (l.rho > 0.0 && l.p > 0.0 && r.rho > 0.0 && r.p > 0.0) ? 0.0 : 1.0;
     const Face f{nx[k], ny[k], nz[k], vn_grid[k]};
-    const Conserved F = roeFlux(l, r, f, gamma, with_sheets ? fix.onSheet(sheet[k] != 0) : fix);
+    Conserved F;
+    if constexpr (with_sheets) {
+      // The selected value, not a selected struct: a load from one of two addresses would keep
+      // the loop scalar.
+      const EntropyFix face{fix.acoustic, sheet[k] != 0 ? on_sheet.linear : fix.linear};
+      F = roeFlux(l, r, f, gamma, face);
+    } else {
+      F = roeFlux(l, r, f, gamma, fix);  // the loop as it was before the flags
+    }
     mass[k] = F[0] * area[k];
     momentum_x[k] = F[1] * area[k];
     momentum_y[k] = F[2] * area[k];
@@ -280,13 +289,14 @@ template <bool with_sheets>
 // over the batch and checked once after it. The common path of the Roe and HLLEW plugins.
 // Always inlined, so that a plugin's GUSTWB_VECTOR_KERNEL clones (gustwb/vector_kernel.hpp)
 // compile it for their own instruction set: called, it is the baseline one's in every clone.
+// on_sheet is the fix of the faces FaceStates::sheet flags.
 [[gnu::always_inline]] inline void roeFluxes(const FaceStates& in, const FaceFluxes& out,
                                              double gamma, const EntropyFix& fix,
-                                             const char* scheme) {
+                                             const EntropyFix& on_sheet, const char* scheme) {
   if (in.sheet)
-    roeFluxLoop<true>(in, out, gamma, fix, scheme);
+    roeFluxLoop<true>(in, out, gamma, fix, on_sheet, scheme);
   else
-    roeFluxLoop<false>(in, out, gamma, fix, scheme);
+    roeFluxLoop<false>(in, out, gamma, fix, on_sheet, scheme);
 }
 
 }  // namespace gustwb::euler

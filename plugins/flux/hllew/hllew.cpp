@@ -22,13 +22,15 @@
 // not the function: this ramp and its defaults are gustwb's choice.
 //
 // On the faces of a region where the grid expects a captured vortex sheet (FaceStates::sheet)
-// the Roe part's linear waves take entropy_fix_sheet instead of entropy_fix_linear.
+// Roe's flux takes entropy_fix_sheet instead of entropy_fix_linear on its linear waves; the
+// blended faces (a shock's) keep entropy_fix_linear in their Roe part. (The M6's sheet converges
+// so; giving the blend the sheet's fix too, a field of the gathered batch, made the M6 wing's
+// iteration 3-5 % dearer, with no flags at all.)
 //
 //   flux: {plugin: hllew, entropy_switch: 0.01, entropy_fix: 0.1, entropy_fix_linear: 0.1,
 //          entropy_fix_sheet: 0.3}
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 
 #include "gustwb/euler_flux.hpp"
 #include "gustwb/flux_scheme.hpp"
@@ -55,16 +57,18 @@ class Hllew final : public gustwb::FluxScheme {
   Hllew(const gustwb::ParamSet& p, const gustwb::PluginContext&)
       : switch_(p.real("entropy_switch")),
         j0_(0.1 * switch_),
-        fix_(gustwb::euler::EntropyFix::read(p)) {}
+        fix_(gustwb::euler::EntropyFix::read(p)),
+        sheet_fix_(gustwb::euler::EntropyFix::readSheet(p)) {}
 
   void flux(const gustwb::GasModel& gas, const gustwb::FaceStates& in,
             const gustwb::FaceFluxes& out) const override {
-    hllewFluxes(gas.gamma, fix_.in(gas), switch_, j0_, in, out);
+    hllewFluxes(gas.gamma, fix_.in(gas), sheet_fix_.in(gas), switch_, j0_, in, out);
   }
 
  private:
   // The batch: Roe's flux and the HLLEW blend of the faces with an entropy jump above j0.
   GUSTWB_VECTOR_KERNEL static void hllewFluxes(double gamma, const gustwb::euler::EntropyFix& fix,
+                                               const gustwb::euler::EntropyFix& sheet_fix,
                                                double j1, double j0, const gustwb::FaceStates& in,
                                                const gustwb::FaceFluxes& out) {
     using namespace gustwb::euler;
@@ -80,7 +84,7 @@ class Hllew final : public gustwb::FluxScheme {
     // (a bound of each term alone, |dp| / p_min + gamma |drho| / rho_min, sent 29 % of the
     // faces of the ONERA M6 wing's to the logarithms, of which one in eight was blended). A
     // face below j0 by more than the bound's rounding (1e-12) is Roe's as before, bit for bit.
-    roeFluxes(in, out, gamma, fix, "hllew");
+    roeFluxes(in, out, gamma, fix, sheet_fix, "hllew");
     for (std::size_t k0 = 0; k0 < in.n; k0 += kChunk) {
       const std::size_t n = std::min(kChunk, in.n - k0);
       // The bound of every face of the chunk (one vectorised loop).
@@ -113,7 +117,7 @@ class Hllew final : public gustwb::FluxScheme {
         const Face f{b.nx[m], b.ny[m], b.nz[m], b.vn_grid[m]};
         const Conserved fl = exactFlux(l, f, gamma), fr = exactFlux(r, f, gamma);
         const RoeWaves w = roeWaves(l, r, f, gamma);
-        const Conserved roe = roeFlux(fl, fr, w, fix.onSheet(b.sheet[m] != 0));
+        const Conserved roe = roeFlux(fl, fr, w, fix);
         const SignalSpeeds s = einfeldtSpeeds(l, r, f, gamma, w);
         const Conserved hlle = hlleFlux(fl, fr, conserved(l, gamma), conserved(r, gamma), s);
         const double restore = s.plus * s.minus / (s.plus - s.minus) * w.a / (w.a + std::abs(w.U));
@@ -142,7 +146,6 @@ class Hllew final : public gustwb::FluxScheme {
     double rho_l[kChunk], u_l[kChunk], v_l[kChunk], w_l[kChunk], p_l[kChunk];
     double rho_r[kChunk], u_r[kChunk], v_r[kChunk], w_r[kChunk], p_r[kChunk];
     double nx[kChunk], ny[kChunk], nz[kChunk], vn_grid[kChunk], area[kChunk], theta[kChunk];
-    std::uint8_t sheet[kChunk];
     double flux[5][kChunk];
     void add(const gustwb::FaceStates& in, std::size_t k, double t) {
       face[n] = k;
@@ -152,14 +155,14 @@ class Hllew final : public gustwb::FluxScheme {
       p_r[n] = in.p_r[k];
       nx[n] = in.nx[k], ny[n] = in.ny[k], nz[n] = in.nz[k], vn_grid[n] = in.vn_grid[k];
       area[n] = in.area[k], theta[n] = t;
-      sheet[n] = in.sheet ? in.sheet[k] : 0;
       ++n;
     }
   };
 
-  double switch_;                  // relative entropy jump for the full HLLEW flux, j1
-  double j0_;                      // ... and below which the flux is Roe's
-  gustwb::euler::EntropyFix fix_;  // of the Roe part
+  double switch_;                        // relative entropy jump for the full HLLEW flux, j1
+  double j0_;                            // ... and below which the flux is Roe's
+  gustwb::euler::EntropyFix fix_;        // of the Roe part
+  gustwb::euler::EntropyFix sheet_fix_;  // ... on a vortex sheet's faces
 };
 
 void registerAll(gustwb::PluginRegistrar& r) {

@@ -25,20 +25,23 @@ class Roe final : public gustwb::FluxScheme {
   }
 
   Roe(const gustwb::ParamSet& p, const gustwb::PluginContext&)
-      : fix_(gustwb::euler::EntropyFix::read(p)) {}
+      : fix_(gustwb::euler::EntropyFix::read(p)),
+        sheet_fix_(gustwb::euler::EntropyFix::readSheet(p)) {}
 
   void flux(const gustwb::GasModel& gas, const gustwb::FaceStates& in,
             const gustwb::FaceFluxes& out) const override {
-    roeBatch(gas.gamma, fix_.in(gas), in, out);
+    roeBatch(gas.gamma, fix_.in(gas), sheet_fix_.in(gas), in, out);
   }
 
  private:
   GUSTWB_VECTOR_KERNEL static void roeBatch(double gamma, const gustwb::euler::EntropyFix& fix,
+                                            const gustwb::euler::EntropyFix& sheet_fix,
                                             const gustwb::FaceStates& in,
                                             const gustwb::FaceFluxes& out) {
-    gustwb::euler::roeFluxes(in, out, gamma, fix, "roe");
+    gustwb::euler::roeFluxes(in, out, gamma, fix, sheet_fix, "roe");
   }
   gustwb::euler::EntropyFix fix_;
+  gustwb::euler::EntropyFix sheet_fix_;  // on a vortex sheet's faces
 };
 
 void registerAll(gustwb::PluginRegistrar& r) {
