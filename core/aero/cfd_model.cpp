@@ -552,8 +552,8 @@ CfdModel::CfdModel(const ParamSet& p, const PluginContext& context)
       sheet_cells += (r.hi[0] - r.lo[0]) * (r.hi[1] - r.lo[1]) * r.rows;
   if (sheet_cells > 0)
     context_.log->info(
-        "flow solver: the trailing vortex sheet's {} cells, their faces' linear waves damped by "
-        "the flux's entropy_fix_sheet (inviscid flow only)",
+        "flow solver: the trailing vortex sheet's {} cells, their faces flagged to the flux (the "
+        "Roe-type schemes give them entropy_fix_sheet, in inviscid flow only)",
         sheet_cells);
   logThreads();
 }

@@ -159,8 +159,8 @@ struct EntropyFix {
     return {p.real("entropy_fix"), p.real("entropy_fix_linear")};
   }
   // The fix on the faces of a vortex sheet (FaceStates::sheet): entropy_fix_sheet on the linear
-  // waves. (A fix of its own, not a third member: a larger EntropyFix slowed the HLLEW batch of
-  // the M6 wing by 2-3 %, flags or none.)
+  // waves. (A fix of its own, not a third member: a third member, with the flags in HLLEW's
+  // blended batch, made the M6 wing's iteration 3-5 % dearer, flags or none.)
   static EntropyFix readSheet(const ParamSet& p) {
     return {p.real("entropy_fix"), p.real("entropy_fix_sheet")};
   }
