@@ -927,10 +927,10 @@ flow::SteadyResult CfdModel::solveSteady(std::FILE* convergence, const flow::Ste
             const flow::ResidualPeak peak = solver_->residualPeak();
             context_.log->info(
                 "steady iteration {}: residual {:.3e}  CL = {:.5f}  CD = {:.5f}  (largest {:.2e} "
-                "in block '{}' cell ({}, {}, {}) at x = {:.4g}, z = {:.4g} c)",
+                "in block '{}' cell ({}, {}, {}) at x = {:.4g}, y = {:.4g}, z = {:.4g} c)",
                 it, residual, c.cl, c.cd, peak.value, solver_->blocks()[peak.block].name,
                 peak.cell[0] + 1, peak.cell[1] + 1, peak.cell[2] + 1, peak.centre.x(),
-                peak.centre.z());
+                peak.centre.y(), peak.centre.z());
           }
         }
       },
