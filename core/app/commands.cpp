@@ -197,15 +197,20 @@ int runOnThisRank(const RunOptions& options) {
     const RankScratch scratch(ranks.rank());
     std::optional<io::Checkpoint> resume;
     std::filesystem::path dir;
+    // The hash of the past the run's checkpoints carry: of the run's own resolved workflow on a
+    // resume (a run begun by an earlier build has it without the keys added since).
+    std::uint64_t past_hash = pastHash(resolved);
+    ResumableRun past;
     if (options.resume) {
       if (options.force || options.output)
         throw Error(
             "--resume continues a run in its own directory: give it without --output "
             "and --force");
       dir = std::filesystem::absolute(*options.resume);
-      checkResumable(dir, resolved, "run");
+      past = checkResumable(dir, resolved, "run", registry);
+      past_hash = pastHash(past.stored);
       resume = io::newestCheckpoint(
-          dir, pastHash(resolved), [&](const std::filesystem::path& file, const std::string& why) {
+          dir, past_hash, [&](const std::filesystem::path& file, const std::string& why) {
             run_log.log->warn("checkpoint {} refused: {}; trying the one before", file.string(),
                               why);
           });
@@ -238,10 +243,10 @@ int runOnThisRank(const RunOptions& options) {
       std::ofstream out(dir / kResolvedWorkflowFile);
       out << resolved;
       if (!out) throw io::WriteError((dir / kResolvedWorkflowFile).string() + ": write failed");
-    } else {
+    } else if (past.added.empty()) {
       // A resume that goes on further or writes otherwise: the run directory says so.
       io::writeFileAtomically(dir / kResolvedWorkflowFile, resolved, "the resolved workflow");
-    }
+    }  // else the run's build's file stays: its hash is the checkpoints' (past_hash)
     // The run directory rank 0 chose: the others write their blocks' field files there.
     std::string run_dir = dir.string();
     ranks.broadcast(run_dir);
@@ -257,6 +262,11 @@ int runOnThisRank(const RunOptions& options) {
       log->info("resuming from the checkpoint of the unfinished cruise");
     else if (resume)
       log->info("resuming from checkpoint step {} (t = {:.4f} c/V)", resume->step, resume->time);
+    if (!past.added.empty())
+      log->warn(
+          "the run was begun by a build without {} of this build's keys, taken at their "
+          "defaults: {}; its {} stays as that build wrote it",
+          past.added.size(), fmt::join(past.added, "; "), kResolvedWorkflowFile);
     for (const auto* selection : {&wf.aerodynamics, &wf.structure, &wf.gust}) {
       if (!selection->entry) continue;
       const PluginEntry& e = *selection->entry;
@@ -286,7 +296,7 @@ int runOnThisRank(const RunOptions& options) {
     };
     control.resume = resume ? &*resume : nullptr;
     control.stop = &g_stop;
-    control.workflow_hash = pastHash(resolved);
+    control.workflow_hash = past_hash;
     control.checkpoints = true;
     // One run of the case with an aerodynamic model; 0 when it went through, else the exit
     // status it stopped with.
@@ -316,7 +326,7 @@ int runOnThisRank(const RunOptions& options) {
         for (const auto& d : e.diagnostics()) log->error("{}", d);
         if (!root) return kExitStopped;  // rank 0 keeps the run directory and says so
         log->error("the run stopped; what it wrote so far is in {}", dir.string());
-        const auto kept = io::newestCheckpoint(dir, pastHash(resolved), [](auto&&, auto&&) {});
+        const auto kept = io::newestCheckpoint(dir, past_hash, [](auto&&, auto&&) {});
         if (kept && how.checkpoints)
           log->error("its last checkpoint is step {} (t = {:.4f} c/V), in {}/{}", kept->step,
                      kept->time, dir.string(), io::kCheckpointFolder);

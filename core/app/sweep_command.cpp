@@ -282,13 +282,14 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
   std::filesystem::path dir;
   RunDirectoryLock lock;
   std::size_t done = 0;
+  std::vector<std::string> added;  // keys the sweep's build did not have (checkResumable)
   if (options.resume) {
     if (options.force || options.output)
       throw Error(
           "--resume continues a sweep in its own directory: give it without --output "
           "and --force");
     dir = std::filesystem::absolute(*options.resume);
-    checkResumable(dir, resolved, "sweep");
+    added = checkResumable(dir, resolved, "sweep", registry).added;
     if (root()) lock = RunDirectoryLock(dir);
     done = casesDone(dir / "sweep.csv");
   } else if (root()) {
@@ -300,6 +301,11 @@ int runSweep(const RunOptions& options, const Workflow& wf, PluginRegistry& regi
     io::writeFileAtomically(dir / kResolvedWorkflowFile, resolved, "the resolved workflow");
   }
   if (root()) run_log.addFile(dir / kLogFile, !options.resume);
+  if (!added.empty())
+    log->warn(
+        "the sweep was begun by a build without {} of this build's keys, taken at their "
+        "defaults: {}",
+        added.size(), fmt::join(added, "; "));
   log->info("sweep of '{}' over {} values: {}", sweep.key, sweep.values.size(),
             fmt::join(sweep.values, ", "));
   std::vector<SweepRow> rows;

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "case/workflow.hpp"
 #include "gustwb/error.hpp"
 #include "io/byte_stream.hpp"
 #include "io/run_directory.hpp"
@@ -83,24 +84,47 @@ std::vector<std::string> pastDifferences(const std::string& run_yaml,
   return out;
 }
 
-std::string checkResumable(const std::filesystem::path& dir, const std::string& given_yaml,
-                           const std::string& what) {
+ResumableRun checkResumable(const std::filesystem::path& dir, const std::string& given_yaml,
+                            const std::string& what, PluginRegistry& registry) {
   const std::filesystem::path file = dir / kResolvedWorkflowFile;
   std::ifstream in(file);
   if (!std::filesystem::exists(file) || !in)
     throw Error(fmt::format("--resume {}: not a gustwb run directory (it has no {})", dir.string(),
                             kResolvedWorkflowFile));
-  const std::string stored((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ResumableRun past;
+  past.stored.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   // Only what does not change the past may differ: the number of steps and the output settings.
-  const std::vector<std::string> differ = pastDifferences(stored, given_yaml);
-  if (!differ.empty())
-    throw Error(fmt::format(
-        "--resume {}: the workflow differs from the {}'s ({}) in {} that shaped what was "
-        "computed: {}; a resume may change only time.steps and the output and parallel sections",
-        dir.string(), what, file.string(),
-        differ.size() == 1 ? "a key" : std::to_string(differ.size()) + " keys",
-        fmt::join(differ, "; ")));
-  return stored;
+  std::vector<std::string> differ = pastDifferences(past.stored, given_yaml);
+  if (differ.empty()) return past;
+  // The run's workflow as this build reads it: the keys its build did not have, at their
+  // defaults. If that is the workflow given, only those keys differed.
+  std::string now, unreadable;
+  try {
+    now = resolvedYaml(loadWorkflow(file, registry));
+  } catch (const Error& e) {
+    unreadable = fmt::format(
+        "; nor does this build read that file (was the {} begun by another "
+        "build?): {}",
+        what, e.what());
+  }
+  if (!now.empty()) {
+    const std::vector<std::string> still = pastDifferences(now, given_yaml);
+    if (still.empty()) {
+      const auto then = flattened(past.stored, "the run's workflow.resolved.yaml");
+      const std::map<std::string, std::string> in_run(then.begin(), then.end());
+      for (const auto& [path, value] : flattened(now, "the run's workflow as this build reads it"))
+        if (!in_run.count(path)) past.added.push_back(path + ": " + value);
+      return past;
+    }
+    differ = still;
+  }
+  throw Error(
+      fmt::format("--resume {}: the workflow differs from the {}'s ({}) in {} that shaped what was "
+                  "computed: {}; a resume may change only time.steps and the output and parallel "
+                  "sections{}",
+                  dir.string(), what, file.string(),
+                  differ.size() == 1 ? "a key" : std::to_string(differ.size()) + " keys",
+                  fmt::join(differ, "; "), unreadable));
 }
 
 }  // namespace gustwb
