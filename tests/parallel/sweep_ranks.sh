@@ -51,7 +51,10 @@ stopped_in=$(grep -o "the sweep stopped in confirmation [0-9]*" "$work/stopped.l
   { echo "the sweep did not stop in confirmation 2 or 3"; cat "$work/stopped.log"; exit 1; }
 timeout 600 mpirun --oversubscribe -np 3 "$gustwb" run "$workflow" --resume "$work/stopped" \
   "${set[@]}" > "$work/resumed.log" 2>&1 || { echo "resuming at 3 ranks failed"; cat "$work/resumed.log"; exit 1; }
-grep -q "resuming from checkpoint step" "$work/stopped/confirm_$stopped_in/gustwb.log" ||
+# The signal may land in the confirmation's steady cruise (its checkpoint is the unfinished
+# cruise's) or in its steps; either is a resume from the checkpoint.
+grep -qE "resuming from (checkpoint step|the checkpoint of the unfinished cruise)" \
+  "$work/stopped/confirm_$stopped_in/gustwb.log" ||
   { echo "confirmation $stopped_in was not resumed from its checkpoint"; cat "$work/stopped/confirm_$stopped_in/gustwb.log"; exit 1; }
 same "$work/stopped"
 echo "a sweep at 2 ranks, and one stopped at 2 and resumed at 3, give the serial sweep's tables and histories (stopped in confirmation $stopped_in)"
