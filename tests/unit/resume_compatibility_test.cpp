@@ -30,8 +30,7 @@ struct ResumeCase {
                                                                 kGust, "{dt: 0.1, steps: 10}"),
                                   test::registry()));
   }
-  // The run's workflow.resolved.yaml: this build's, with `line` (a whole line) taken out or,
-  // after `after`, a line put in.
+  // Writes the run's workflow.resolved.yaml; without(line): this build's with that text taken out.
   void writeRun(const std::string& text) const {
     std::ofstream(run / kResolvedWorkflowFile) << text;
   }
@@ -101,7 +100,8 @@ TEST(ResumeCompatibility, ARunWithAKeyThisBuildDoesNotKnowIsRefusedSayingSo) {
                         "build?)"),
               std::string::npos)
         << what;
-    EXPECT_NE(what.find("retired_key"), what.rfind("retired_key")) << what;  // and its place
+    EXPECT_NE(what.find("workflow.resolved.yaml:"), std::string::npos) << what;  // its place
+    EXPECT_NE(what.find("gust.retired_key: unknown key"), std::string::npos) << what;
   }
 }
 
