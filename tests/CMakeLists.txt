@@ -60,6 +60,7 @@ add_executable(unit_tests
   unit/lusgs_lines_test.cpp
   unit/block_threads_test.cpp
   unit/resume_compatibility_test.cpp
+  unit/inviscid_residual_test.cpp
   ${PROJECT_SOURCE_DIR}/plugins/structure/modal/mode_file.cpp
   ${PROJECT_SOURCE_DIR}/plugins/structure/modal/nastran_modes.cpp
   ${PROJECT_SOURCE_DIR}/plugins/structure/shared/surface_spline.cpp)
