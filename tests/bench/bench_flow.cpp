@@ -295,6 +295,19 @@ void BM_ExtrudedIteration3D(benchmark::State& state) {
 }
 BENCHMARK(BM_ExtrudedIteration3D)->Arg(8)->Arg(32)->Arg(64)->Unit(benchmark::kMillisecond);
 
+// The boundary conditions alone (every halo layer of every face: flow/boundaries.hpp), per
+// cell of the block: range 0 the extruded NACA 0012 at 8 span cells (two symmetry planes, a slip
+// wall, far field: a face cell for every 1.6 cells), 1 the coarse ONERA M6 wing (wall, symmetry
+// plane, far field and its wake cut's interface).
+void BM_Boundaries3D(benchmark::State& state) {
+  auto solver = state.range(0) == 0 ? extrudedNaca0012(8) : onerM6(0);
+  const Freestream inf = state.range(0) == 0 ? freestream(0.8, test::kNacaAlpha)
+                                             : freestream(0.8395, 3.06 * M_PI / 180.0);
+  for (auto _ : state) solver->boundaries().apply(solver->blocks(), inf);
+  state.SetItemsProcessed(state.iterations() * std::int64_t(solver->cells()));
+}
+BENCHMARK(BM_Boundaries3D)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+
 // A 2D cell out of the cache: the NACA 0012 on a generated 1025 x 257 C-grid (262144 cells, as
 // many as the extruded grid at 16 span cells; its fields no longer fit the caches the shared
 // grid's 16384 cells fit), the same flow, per cell per iteration. The extruded cell over this
