@@ -33,6 +33,7 @@ add_executable(unit_tests
   unit/frequency_response_test.cpp
   unit/entropy_fix_test.cpp
   unit/interface_test.cpp
+  unit/mirror_boundary_test.cpp
   unit/params_test.cpp
   unit/section_table_test.cpp
   unit/yaml_tree_test.cpp

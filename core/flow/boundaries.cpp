@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "gustwb/error.hpp"
+#include "gustwb/vector_kernel.hpp"
 
 namespace gustwb::flow {
 
@@ -81,6 +82,51 @@ std::array<double, 5> farField(const std::array<double, 5>& w, const Eigen::Vect
   const double vn_side = u_side.dot(n);
   const Eigen::Vector3d u = u_side + (vn + v_f - vn_side) * n;
   return {rho, u.x(), u.y(), u.z(), rho * a * a / g};
+}
+
+// A slip wall's or a symmetry plane's halo layers along a run of face cells: each layer's cell
+// mirrored about the face as it moves, the velocity relative to it reflected,
+//
+//   n = S / |S|,  v_f = G / |S|,  v_n = u . n - v_f,  u_halo = u - 2 v_n n,
+//
+// rho and p copied (S the outward area vector [c^2], G the grid flux through it [c^3 / t]).
+// Face cell q's interior cells are m_1 + q m_step + (l - 1) step, its halos m_1 + q m_step - l
+// step, its face f_0 + q f_step. The halos are never read here, so the loop has no recurrence.
+struct MirrorRun {
+  double* const* W;                // the five primitive fields
+  const double *Sx, *Sy, *Sz, *G;  // at the run's first face; G null on a fixed grid
+  double sign;                     // -1 on a lower face (S points into the block), +1 upper
+  long m_1, m_step, step, f_step, count;
+};
+
+template <bool Unit, bool Moving>
+[[gnu::always_inline]] inline void mirrorCells(const MirrorRun& r) {
+  double *rho = r.W[0], *u = r.W[1], *v = r.W[2], *w = r.W[3], *p = r.W[4];
+#pragma GCC ivdep
+  for (long q = 0; q < r.count; ++q) {
+    const long f = Unit ? q : q * r.f_step, m = r.m_1 + (Unit ? q : q * r.m_step);
+    const double sx = r.sign * r.Sx[f], sy = r.sign * r.Sy[f], sz = r.sign * r.Sz[f];
+    const double norm = std::sqrt(sx * sx + sy * sy + sz * sz);
+    const double nx = sx / norm, ny = sy / norm, nz = sz / norm;
+    const double v_f = Moving ? r.sign * r.G[f] / norm : 0.0;
+    for (int layer = 1; layer <= kHalo; ++layer) {
+      const long from = m + (layer - 1) * r.step, to = m - layer * r.step;
+      const double vn = u[from] * nx + v[from] * ny + w[from] * nz - v_f;
+      rho[to] = rho[from];
+      u[to] = u[from] - 2.0 * vn * nx;
+      v[to] = v[from] - 2.0 * vn * ny;
+      w[to] = w[from] - 2.0 * vn * nz;
+      p[to] = p[from];
+    }
+  }
+}
+
+GUSTWB_VECTOR_KERNEL void mirrorRun(const MirrorRun& r) {
+  const bool unit = r.m_step == 1 && r.f_step == 1;
+  if (r.G)
+    unit ? mirrorCells<true, true>(r) : mirrorCells<false, true>(r);
+  else
+    unit ? mirrorCells<true, false>(r) : mirrorCells<false, false>(r);
 }
 
 }  // namespace
@@ -259,6 +305,50 @@ Boundaries::Boundaries(const std::vector<FlowBlock>& blocks, const std::vector<F
                       blocks[std::size_t(p.block)].name, kFaceNames[p.face], p.a + 1, p.c + 1));
     kind = it->second;
   }
+  // The physical face cells in runs, the face's direction contiguous in memory innermost (a
+  // j-face's cells run (k, i), and k innermost strode a plane from one to the next).
+  runs_.resize(blocks.size());
+  for (std::size_t bi = 0; bi < blocks.size(); ++bi) {
+    const FlowBlock& b = blocks[bi];
+    for (const FaceBoundary& fb : faces_[bi]) {
+      const int d = fb.face / 2;
+      const auto t = tangential(d);
+      const bool c_inner = t[1] == b.contiguous();
+      const int inner = c_inner ? t[1] : t[0];
+      const long n_outer = c_inner ? fb.extent[0] : fb.extent[1];
+      const long n_inner = c_inner ? fb.extent[1] : fb.extent[0];
+      const auto& count = b.metrics.faces[std::size_t(d)].count;
+      const long f_step = inner == 0 ? 1 : inner == 1 ? long(count[0]) : long(count[0] * count[1]);
+      auto kind_at = [&](long o, long q) {
+        const long a = c_inner ? o : q, c = c_inner ? q : o;
+        return fb.kind[std::size_t(a + fb.extent[0] * c)];
+      };
+      for (long o = 0; o < n_outer; ++o)
+        for (long q = 0; q < n_inner;) {
+          const BoundaryKind kind = kind_at(o, q);
+          long end = q + 1;
+          while (end < n_inner && kind_at(o, end) == kind) ++end;
+          if (kind != BoundaryKind::Interface && kind != BoundaryKind::Thin) {
+            BoundaryRun r;
+            r.face = fb.face;
+            r.kind = kind;
+            r.a = c_inner ? o : q;
+            r.c = c_inner ? q : o;
+            r.c_inner = c_inner;
+            r.count = end - q;
+            const auto first = faceCell(b, fb.face, r.a, r.c, 1);
+            r.m_1 = b.index(first[0], first[1], first[2]);
+            r.m_step = b.stride[std::size_t(inner)];
+            const auto at = faceIndex(b, fb.face, r.a, r.c);
+            r.f = b.metrics.faces[std::size_t(d)].index(at[0], at[1], at[2]);
+            r.f_step = f_step;
+            runs_[bi].push_back(r);
+          }
+          q = end;
+        }
+    }
+  }
+
   // Each halo cell is the target of one copy, so their order is free: by target block, for the
   // threads to fill a block's halos each.
   std::stable_sort(copies_.begin(), copies_.end(), [](const HaloCopy& p, const HaloCopy& q) {
@@ -322,85 +412,72 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
         kVars, received);
   threads.forEach(blocks.size(), [&](std::size_t bi, int) {
     FlowBlock& b = blocks[bi];
-    for (const FaceBoundary& fb : faces_[bi]) {
-      const int d = fb.face / 2;
-      const bool lower = fb.face % 2 == 0;
+    double* const W[5] = {b.W.v[0].data(), b.W.v[1].data(), b.W.v[2].data(), b.W.v[3].data(),
+                          b.W.v[4].data()};
+    for (const BoundaryRun& r : runs_[bi]) {
+      const int d = r.face / 2;
+      const bool lower = r.face % 2 == 0;
       const mesh::FaceVectors& faces = b.metrics.faces[std::size_t(d)];
       const double* G = b.grid_flux[std::size_t(d)].empty() ? nullptr : b.grid_flux[d].data();
       // Inward from the face: the cells of layer l are m_1 + (l - 1) step, the halos' m_1 - l step.
       const long step = lower ? b.stride[d] : -b.stride[d];
-      // The face cells with the direction contiguous in memory innermost (a j-face's cells run
-      // (k, i), and k innermost strode a plane from one to the next); each face cell's halo
-      // cells are its own, so their order is free.
-      const bool c_inner = tangential(d)[1] == b.contiguous();
-      const long n_outer = c_inner ? fb.extent[0] : fb.extent[1];
-      const long n_inner = c_inner ? fb.extent[1] : fb.extent[0];
-      for (long o = 0; o < n_outer; ++o)
-        for (long q = 0; q < n_inner; ++q) {
-          const long a = c_inner ? o : q, c = c_inner ? q : o;
-          const BoundaryKind kind = fb.kind[std::size_t(a + fb.extent[0] * c)];
-          if (kind == BoundaryKind::Interface || kind == BoundaryKind::Thin) continue;
-          const auto first = faceCell(b, fb.face, a, c, 1);
-          const long m_1 = b.index(first[0], first[1], first[2]);
-          // The face's outward area vector S, unit normal n and normal speed v_f = +-G / |S|.
-          const auto at = faceIndex(b, fb.face, a, c);
-          Eigen::Vector3d S = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
-          double v_f = 0.0;
-          if (kind == BoundaryKind::SlipWall || kind == BoundaryKind::Symmetry ||
-              kind == BoundaryKind::FarField) {
-            const std::size_t f = faces.index(at[0], at[1], at[2]);
-            S = Eigen::Vector3d(faces.x[f], faces.y[f], faces.z[f]);
-            if (lower) S = -S;
-            n = S.normalized();
-            if (G) v_f = (lower ? -G[f] : G[f]) / S.norm();
-          }
-          // A wall or a symmetry plane mirrors each layer's cell; the other kinds set every
-          // halo layer to one state from the cell next to the face, computed once.
-          if (kind != BoundaryKind::SlipWall && kind != BoundaryKind::Symmetry) {
-            std::array<double, 5> w = primitive(b, m_1);
-            if (kind == BoundaryKind::FarField) {
-              // The outside state: the freestream, or with the far-field vortex its own state.
-              w = farField(
-                  w, n, v_f,
-                  inf.vortex.on ? farFieldState(inf, boundaryFaceCentre(b, fb.face, a, c)) : inf);
-            } else if (kind == BoundaryKind::Outflow) {
-              const double speed2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
-              if (speed2 < inf.gamma * w[4] / w[0]) w[4] = inf.p;  // subsonic: p from outside
-            }
-            for (int layer = 1; layer <= kHalo; ++layer) setPrimitive(b, m_1 - layer * step, w);
-            continue;
-          }
-          // The wall's velocity (no slip): normal, the grid flux's (GCL-consistent, less any
-          // gust); tangential, the mean of the face's corner points' velocity.
-          Eigen::Vector3d wall = Eigen::Vector3d::Zero();
-          const bool no_slip = kind == BoundaryKind::SlipWall && no_slip_;
-          if (no_slip) {
-            wall = v_f * n;
-            if (!b.point_velocity.x.empty()) {
-              const Eigen::Vector3d v = mesh::faceCentre(b.point_velocity, d, at[0], at[1], at[2]);
-              wall += v - v.dot(n) * n;
-            }
-          }
-          for (int layer = 1; layer <= kHalo; ++layer) {
-            std::array<double, 5> w = primitive(b, m_1 + (layer - 1) * step);
-            if (no_slip) {
-              w[1] = 2.0 * wall.x() - w[1];
-              w[2] = 2.0 * wall.y() - w[2];
-              w[3] = 2.0 * wall.z() - w[3];
-              if (!adiabatic_) {
-                const double theta = std::max(2.0 * wall_theta_ - w[4] / w[0], 0.5 * wall_theta_);
-                w[0] = w[4] / theta;
-              }
-            } else {
-              // Mirrored about the face as it moves: the relative normal velocity flips.
-              const double vn = w[1] * n.x() + w[2] * n.y() + w[3] * n.z() - v_f;
-              w[1] -= 2.0 * vn * n.x();
-              w[2] -= 2.0 * vn * n.y();
-              w[3] -= 2.0 * vn * n.z();
-            }
-            setPrimitive(b, m_1 - layer * step, w);
-          }
+      const bool no_slip = r.kind == BoundaryKind::SlipWall && no_slip_;
+      if (r.kind == BoundaryKind::Symmetry || (r.kind == BoundaryKind::SlipWall && !no_slip)) {
+        mirrorRun({W, faces.x.data() + r.f, faces.y.data() + r.f, faces.z.data() + r.f,
+                   G ? G + r.f : nullptr, lower ? -1.0 : 1.0, r.m_1, r.m_step, step, r.f_step,
+                   r.count});
+        continue;
+      }
+      for (long q = 0; q < r.count; ++q) {
+        const long a = r.c_inner ? r.a : r.a + q, c = r.c_inner ? r.c + q : r.c;
+        const long m_1 = r.m_1 + q * r.m_step;
+        const std::size_t f = r.f + std::size_t(q * r.f_step);
+        // The face's outward area vector S, unit normal n and normal speed v_f = +-G / |S|.
+        Eigen::Vector3d S = Eigen::Vector3d::Zero(), n = Eigen::Vector3d::Zero();
+        double v_f = 0.0;
+        if (r.kind == BoundaryKind::SlipWall || r.kind == BoundaryKind::FarField) {
+          S = Eigen::Vector3d(faces.x[f], faces.y[f], faces.z[f]);
+          if (lower) S = -S;
+          n = S.normalized();
+          if (G) v_f = (lower ? -G[f] : G[f]) / S.norm();
         }
+        // The kinds other than a wall set every halo layer to one state from the cell next to
+        // the face, computed once.
+        if (r.kind != BoundaryKind::SlipWall) {
+          std::array<double, 5> w = primitive(b, m_1);
+          if (r.kind == BoundaryKind::FarField) {
+            // The outside state: the freestream, or with the far-field vortex its own state.
+            w = farField(
+                w, n, v_f,
+                inf.vortex.on ? farFieldState(inf, boundaryFaceCentre(b, r.face, a, c)) : inf);
+          } else if (r.kind == BoundaryKind::Outflow) {
+            const double speed2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
+            if (speed2 < inf.gamma * w[4] / w[0]) w[4] = inf.p;  // subsonic: p from outside
+          }
+          for (int layer = 1; layer <= kHalo; ++layer) setPrimitive(b, m_1 - layer * step, w);
+          continue;
+        }
+        // A wall without slip mirrors each layer's cell about the wall's velocity: normal, the
+        // grid flux's (GCL-consistent, less any gust); tangential, the mean of the face's
+        // corner points' velocity.
+        Eigen::Vector3d wall = v_f * n;
+        if (!b.point_velocity.x.empty()) {
+          const auto at = faceIndex(b, r.face, a, c);
+          const Eigen::Vector3d v = mesh::faceCentre(b.point_velocity, d, at[0], at[1], at[2]);
+          wall += v - v.dot(n) * n;
+        }
+        for (int layer = 1; layer <= kHalo; ++layer) {
+          std::array<double, 5> w = primitive(b, m_1 + (layer - 1) * step);
+          w[1] = 2.0 * wall.x() - w[1];
+          w[2] = 2.0 * wall.y() - w[2];
+          w[3] = 2.0 * wall.z() - w[3];
+          if (!adiabatic_) {
+            const double theta = std::max(2.0 * wall_theta_ - w[4] / w[0], 0.5 * wall_theta_);
+            w[0] = w[4] / theta;
+          }
+          setPrimitive(b, m_1 - layer * step, w);
+        }
+      }
     }
   });
   // The donors are interior cells, which the boundaries above never write.

@@ -71,6 +71,22 @@ struct FaceBoundary {
   std::vector<BoundaryKind> kind;    // per face cell, a + extent[0] c
 };
 
+// A run of face cells of one physical kind, consecutive along the face's direction contiguous in
+// memory where it has one (else its second tangential direction): what apply() walks, stepping
+// the indices of the cells and of the faces' metrics instead of computing them a face cell at a
+// time. Built once; the metrics' values (a moving grid's) are read at each apply.
+struct BoundaryRun {
+  int face = 0;  // BlockFace
+  BoundaryKind kind = BoundaryKind::Thin;
+  long a = 0, c = 0;     // the first face cell
+  bool c_inner = false;  // the run steps c (else a)
+  long count = 0;        // face cells
+  long m_1 = 0;          // the first face cell's interior cell next to the face
+  long m_step = 0;       // ... and the step to the next face cell's
+  std::size_t f = 0;     // the first face cell's face in the metrics (FaceVectors::index)
+  long f_step = 0;       // ... and the step to the next one's
+};
+
 struct HaloCopy {
   int target_block;
   long target;  // a halo cell
@@ -119,6 +135,7 @@ class Boundaries {
 
  private:
   std::vector<std::array<FaceBoundary, 6>> faces_;
+  std::vector<std::vector<BoundaryRun>> runs_;  // per block: its physical face cells
   std::vector<HaloCopy> copies_;
   std::vector<std::size_t> first_copy_;  // per block, where its copies begin; one past: the end
   // Distributed: per peer rank, the copies whose donors it sends here (their targets are this
