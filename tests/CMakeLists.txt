@@ -59,6 +59,7 @@ add_executable(unit_tests
   unit/checkpoint_test.cpp
   unit/flow_guard_test.cpp
   unit/lusgs_lines_test.cpp
+  unit/lusgs_points_test.cpp
   unit/block_threads_test.cpp
   unit/resume_compatibility_test.cpp
   unit/inviscid_residual_test.cpp

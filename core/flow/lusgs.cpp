@@ -249,6 +249,13 @@ GUSTWB_VECTOR_KERNEL void LuSgs::neighbourTerms(const FlowBlock& b, long m_j0, i
 // the whole line first (neighbourTerms), then added cell by cell in the order of the directions
 // across, before the neighbour along the line, whose term alone waits for the cell before: the
 // recurrence's chain from one cell's dQ to the next is that term, an addition and a product.
+//
+// In 3D the lines (l1, l2) and (l1 - 1, l2 + 1) of the two directions across do not need each
+// other, and sweeping such pairs cell by cell together (the same bits) was tried to run two
+// chains side by side: in one noisy sitting the coarse M6 wing's sweep pair came out 0.75-1.16
+// of this one's, the medium's 1.0-1.7 and the extruded section's iteration 0.75-1.0, so it was
+// not kept (stop 41; tests/unit/lusgs_points_test.cpp checks any order against the factored
+// system).
 void LuSgs::sweepPoints(FlowBlock& b) {
   const int a = b.contiguous();
   // The directions with fluxes (a first: it is the first that is not thin), and each one's
