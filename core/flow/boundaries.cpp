@@ -317,8 +317,7 @@ Boundaries::Boundaries(const std::vector<FlowBlock>& blocks, const std::vector<F
       const int inner = c_inner ? t[1] : t[0];
       const long n_outer = c_inner ? fb.extent[0] : fb.extent[1];
       const long n_inner = c_inner ? fb.extent[1] : fb.extent[0];
-      const auto& count = b.metrics.faces[std::size_t(d)].count;
-      const long f_step = inner == 0 ? 1 : inner == 1 ? long(count[0]) : long(count[0] * count[1]);
+      const long f_step = long(b.metrics.faces[std::size_t(d)].step(inner));
       auto kind_at = [&](long o, long q) {
         const long a = c_inner ? o : q, c = c_inner ? q : o;
         return fb.kind[std::size_t(a + fb.extent[0] * c)];
@@ -421,8 +420,7 @@ void Boundaries::apply(std::vector<FlowBlock>& blocks, const Freestream& inf,
       const double* G = b.grid_flux[std::size_t(d)].empty() ? nullptr : b.grid_flux[d].data();
       // Inward from the face: the cells of layer l are m_1 + (l - 1) step, the halos' m_1 - l step.
       const long step = lower ? b.stride[d] : -b.stride[d];
-      const bool no_slip = r.kind == BoundaryKind::SlipWall && no_slip_;
-      if (r.kind == BoundaryKind::Symmetry || (r.kind == BoundaryKind::SlipWall && !no_slip)) {
+      if (r.kind == BoundaryKind::Symmetry || (r.kind == BoundaryKind::SlipWall && !no_slip_)) {
         mirrorRun({W, faces.x.data() + r.f, faces.y.data() + r.f, faces.z.data() + r.f,
                    G ? G + r.f : nullptr, lower ? -1.0 : 1.0, r.m_1, r.m_step, step, r.f_step,
                    r.count});

@@ -265,8 +265,7 @@ void LuSgs::sweepPoints(FlowBlock& b) {
   for (int d = 0; d < 3; ++d) {
     if (b.thin[d]) continue;
     dirs[n_dirs++] = d;
-    const auto& c = b.metrics.faces[d].count;
-    face_step[std::size_t(d)] = d == 0 ? 1 : d == 1 ? c[0] : c[0] * c[1];
+    face_step[std::size_t(d)] = b.metrics.faces[d].step(d);
   }
   const long n = b.cells[a];
   for (auto& direction : across_)

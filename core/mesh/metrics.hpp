@@ -26,6 +26,8 @@ struct FaceVectors {
   std::size_t index(std::size_t i, std::size_t j, std::size_t k) const {
     return i + count[0] * (j + count[1] * k);
   }
+  // The step of index() from one face to the next along direction d (0 i, 1 j, 2 k).
+  std::size_t step(int d) const { return d == 0 ? 1 : d == 1 ? count[0] : count[0] * count[1]; }
   Eigen::Vector3d at(std::size_t i, std::size_t j, std::size_t k) const {
     const std::size_t n = index(i, j, k);
     return {x[n], y[n], z[n]};
