@@ -51,6 +51,7 @@ add_library(gustwb_core SHARED
   geometry/wing_surface.cpp
   geometry/body_surface.cpp
   mesh/body_wrap.cpp
+  mesh/body_outline.cpp
   mesh/section_table.cpp
   mesh/flat_plate_grid.cpp
   mesh/swept_volume.cpp

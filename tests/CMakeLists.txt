@@ -54,6 +54,7 @@ add_executable(unit_tests
   unit/far_field_vortex_test.cpp
   unit/wing_grid_test.cpp
   unit/body_wrap_test.cpp
+  unit/stretching_test.cpp
   unit/grid_files_test.cpp
   unit/flow_solution_test.cpp
   unit/checkpoint_test.cpp

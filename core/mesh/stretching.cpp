@@ -1,6 +1,7 @@
 #include "mesh/stretching.hpp"
 
 #include <cmath>
+#include <numbers>
 
 namespace gustwb::mesh {
 
@@ -18,6 +19,31 @@ double tanhDelta(double first, std::size_t n) {
 
 double tanhFraction(double delta, double eta) {
   return 1.0 + std::tanh(delta * (eta - 1.0)) / std::tanh(delta);
+}
+
+TwoSidedStretching::TwoSidedStretching(double first, double last, std::size_t n) {
+  const double slope0 = first * double(n), slope1 = last * double(n);  // xi'(0), xi'(1)
+  a_ = std::sqrt(slope1 / slope0);
+  const double b = 1.0 / std::sqrt(slope0 * slope1);
+  if (std::abs(b - 1.0) < 1e-6) return;
+  form_ = b > 1.0 ? 1 : -1;
+  // sinh(delta) / delta = B on (0, 50] or sin(delta) / delta = B on (0, pi): both monotone.
+  double lo = 1e-9, hi = b > 1.0 ? 50.0 : std::numbers::pi - 1e-9;
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    const double ratio = b > 1.0 ? std::sinh(mid) / mid : std::sin(mid) / mid;
+    ((b > 1.0) == (ratio < b) ? lo : hi) = mid;
+  }
+  delta_ = 0.5 * (lo + hi);
+}
+
+double TwoSidedStretching::operator()(double eta) const {
+  double u = eta;
+  if (form_ > 0)
+    u = 0.5 + 0.5 * std::tanh(delta_ * (eta - 0.5)) / std::tanh(0.5 * delta_);
+  else if (form_ < 0)
+    u = 0.5 + 0.5 * std::tan(delta_ * (eta - 0.5)) / std::tan(0.5 * delta_);
+  return u / (a_ + (1.0 - a_) * u);
 }
 
 }  // namespace gustwb::mesh

@@ -11,6 +11,7 @@
 #include "geometry/body_surface.hpp"
 #include "geometry/wing_surface.hpp"
 #include "gustwb/error.hpp"
+#include "mesh/body_outline.hpp"
 #include "mesh/body_wrap.hpp"
 #include "mesh/c_grid_plane.hpp"
 #include "mesh/stretching.hpp"
@@ -236,6 +237,7 @@ GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& s) 
     kinds.sheets.push_back({2, {0, long(n_wake + n_section)}, {long(nk - 1), long(ni - 1)}, rows});
   }
   if (wrap) {
+    fitRootPlaneToBody(b, *wrap);
     for (std::size_t n = 0; n < b.x.size(); ++n) {
       const Eigen::Vector3d p = wrap->physical({b.x[n], b.y[n], b.z[n]});
       b.x[n] = p.x();
@@ -243,8 +245,9 @@ GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& s) 
       b.z[n] = p.z();
     }
     // The root plane's faces off the symmetry plane are the body's walls, one patch per run of
-    // them along each i column (the faces over the crowns, where body and symmetry plane meet
-    // at a right angle, cut the corner: they are the body's too).
+    // them along each i column: below the outline's grid line (body_outline.hpp), and where
+    // the outline is not one (the tail's last centimetres), the faces over the crowns, which
+    // cut the corner.
     const double off_plane = 1e-12 * c_root;  // [m]
     for (std::size_t i = 0; i + 1 < ni; ++i) {
       long run = -1;

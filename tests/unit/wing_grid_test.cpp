@@ -372,6 +372,55 @@ TEST(WingBodyGrid, TheRootPlaneWrapsOntoTheBodyAndTheSymmetryPlaneAndTheWingMeet
   }
 }
 
+TEST(WingBodyGrid, TheBodysOutlineIsAGridLineSoNoFaceStraddlesTheCrown) {
+  // On the root plane a face straddles the crown when one of its lines goes from a point on the
+  // body off the crown to one on the symmetry plane off it: such faces stood out of the body
+  // as a ridge (body_outline.hpp). With the outline a grid line none is left on the SST body
+  // (the outline nowhere comes within the natural point j_b / 2 of the wake cut, where it would
+  // not be fitted; there R would be below R_max / 4).
+  AircraftGeometry g = sstWing();
+  g.body = searsHaack(0.0, 11.5, 0.33);
+  const geometry::BodySurface body(g.body);
+  for (int level : {0, 1}) {
+    SCOPED_TRACE(::testing::Message() << "level " << level);
+    WingGridSettings s = coarse32(1e-3);
+    s.level = level;
+    const GridSet grid = wingCHGrid(g, s);
+    const StructuredBlock& b = grid.blocks.front();
+    enum { Body, Crown, Symmetry };
+    auto where = [&](std::size_t i, std::size_t j) {
+      const Eigen::Vector3d p = b.point(i, j, 0);
+      const bool on_circle = std::abs(std::hypot(p.y(), p.z()) - body.radius(p.x())) < 1e-9;
+      if (p.y() > 1e-12) return Body;
+      return on_circle ? Crown : Symmetry;
+    };
+    std::size_t straddling = 0, body_faces = 0, crowns = 0;
+    for (std::size_t i = 0; i + 1 < b.points[0]; ++i) {
+      for (std::size_t j = 0; j < b.points[1]; ++j) crowns += where(i, j) == Crown;
+      for (std::size_t j = 0; j + 1 < b.points[1]; ++j) {
+        // Along a line the body's point next to the symmetry plane's: the face cuts the corner.
+        // (Between a line that meets the body and one past its tail, the faces close the tail.)
+        bool on_body = false, cuts = false;
+        for (std::size_t side : {i, i + 1}) {
+          const int lo = where(side, j), hi = where(side, j + 1);
+          on_body = on_body || lo == Body || hi == Body;
+          cuts = cuts || (lo == Body && hi == Symmetry) || (lo == Symmetry && hi == Body);
+        }
+        body_faces += on_body;
+        if (cuts) {
+          ++straddling;
+          const double x = 0.5 * (b.point(i, j, 0).x() + b.point(i + 1, j + 1, 0).x());
+          EXPECT_LT(body.radius(x), 0.25 * 0.33) << "face " << i << ", " << j << " at x = " << x;
+        }
+      }
+    }
+    EXPECT_GT(body_faces, 200u);
+    EXPECT_EQ(straddling, 0u);
+    // Both crowns of every cross-section the root plane's lines cut: a point each.
+    EXPECT_GT(crowns, std::size_t(2 * 32 * (1 << level) / 2));
+  }
+}
+
 TEST(WingBodyGrid, ValidCellsAtSweepsOf0To70DegAndThicknessOf3To12Percent) {
   const WingGridSettings s = coarse32(2.5e-4);
   for (double sweep : {0.0, 35.0, 70.0})
