@@ -98,7 +98,8 @@ std::size_t fitRootPlaneToBody(StructuredBlock& b, const BodyWrap& wrap) {
     const std::size_t m = std::clamp<std::size_t>(
         std::size_t(std::upper_bound(s0.begin(), s0.end(), s_star) - s0.begin()), 1, n);
     const double meet = std::min(s_star / double(j_b), s0[m] - s0[m - 1]);
-    const TwoSidedStretching inner((s0[1] - s0[0]) / s_star, meet / s_star, j_b);
+    const TwoSidedStretching inner =
+        TwoSidedStretching::withFirstInterval((s0[1] - s0[0]) / s_star, meet / s_star, j_b);
     const TwoSidedStretching outer(meet / (length - s_star),
                                    (s0[n] - s0[n - 1]) / (length - s_star), n - j_b);
     std::vector<double> fraction(nj);

@@ -9,14 +9,14 @@
 //
 // Along each line (arc length s, natural points s_j, j = 0..N) the edge is crossed at s*; the
 // new points are two Vinokur distributions (stretching.hpp), 0 to s* in j_b intervals and s* to
-// s_N in N - j_b, keeping the first and last intervals and meeting at s* with the smaller of
-// s* / j_b and the natural interval there. j_b is the median of the natural crossings. Where
-// the edge comes closer to the wall or the wake cut than the natural point j_b / 2 (the tail's
-// last few centimetres, R -> 0) or the line misses the body (the wake behind it), that point's
-// arc length stands in for s*, and the edge is the faces' again there (where R is small, so is
-// their ridge). The span planes inboard of the wrap's blend span take the same redistribution
-// faded as the wrap's radius, b(y_c / y_blend), so that the cells between planes are not
-// sheared.
+// s_N in N - j_b, keeping the first interval (the wall's first cell, so a viscous grid's y+)
+// and the last, and meeting at s* with the smaller of s* / j_b and the natural interval there. j_b
+// is the median of the natural crossings. Where the edge comes closer to the wall or the wake cut
+// than the natural point j_b / 2 (the tail's last few centimetres, R -> 0) or the line misses the
+// body (the wake behind it), that point's arc length stands in for s*, and the edge is the faces'
+// again there (where R is small, so is their ridge). The span planes inboard of the wrap's blend
+// span take the same redistribution faded as the wrap's radius, b(y_c / y_blend), so that the cells
+// between planes are not sheared.
 //
 // The block is in the wrap's computational space (metres): i along the C, j from the wall and
 // the wake cut to the far field, k the span planes.

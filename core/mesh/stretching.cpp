@@ -37,6 +37,17 @@ TwoSidedStretching::TwoSidedStretching(double first, double last, std::size_t n)
   delta_ = 0.5 * (lo + hi);
 }
 
+TwoSidedStretching TwoSidedStretching::withFirstInterval(double first, double last, std::size_t n) {
+  // xi(1 / n) grows with the slope asked for at 0: bisection on its logarithm.
+  const double eta1 = 1.0 / double(n);
+  double lo = std::log(first) - 7.0, hi = std::log(first) + 2.0;
+  for (int it = 0; it < 60; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (TwoSidedStretching(std::exp(mid), last, n)(eta1) < first ? lo : hi) = mid;
+  }
+  return TwoSidedStretching(std::exp(0.5 * (lo + hi)), last, n);
+}
+
 double TwoSidedStretching::operator()(double eta) const {
   double u = eta;
   if (form_ > 0)

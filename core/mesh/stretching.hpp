@@ -21,6 +21,9 @@ class TwoSidedStretching {
   // first, last: the first and last of n intervals, as fractions of the whole line (> 0).
   TwoSidedStretching(double first, double last, std::size_t n);
   double operator()(double eta) const;  // xi(eta), eta and xi in [0, 1]
+  // The same with the first interval itself, xi(1 / n) - xi(0), equal to `first` (the slope
+  // condition alone gives it up to a quarter larger when the line is strongly stretched).
+  static TwoSidedStretching withFirstInterval(double first, double last, std::size_t n);
 
  private:
   double a_ = 1.0, delta_ = 0.0;

@@ -37,6 +37,15 @@ TEST(TwoSidedStretching, GivesTheEndIntervalsAskedForAndIsMonotone) {
       previous = now;
     }
   }
+  // Strongly stretched, the slope condition gives a first interval up to a quarter larger than
+  // asked; withFirstInterval gives it to the bisection's 1e-12.
+  for (Ends e : {Ends{1e-4, 0.01}, Ends{0.005, 0.05}}) {
+    const double slope_only = TwoSidedStretching(e.first, e.last, n)(1.0 / double(n));
+    const TwoSidedStretching xi = TwoSidedStretching::withFirstInterval(e.first, e.last, n);
+    EXPECT_NEAR(xi(1.0 / double(n)) / e.first, 1.0, 1e-12) << e.first;
+    EXPECT_GT(slope_only / e.first, 1.01) << e.first;  // what it mends
+    EXPECT_NEAR(xi(1.0), 1.0, 1e-15);
+  }
   // Both ends at the uniform interval: uniform.
   const TwoSidedStretching uniform(1.0 / double(n), 1.0 / double(n), n);
   EXPECT_NEAR(uniform(0.3), 0.3, 1e-12);
