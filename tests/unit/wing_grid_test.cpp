@@ -377,7 +377,7 @@ TEST(WingBodyGrid, TheBodysOutlineIsAGridLineSoNoFaceStraddlesTheCrown) {
   // body off the crown to one on the symmetry plane off it: such faces stood out of the body
   // as a ridge (body_outline.hpp). With the outline a grid line none is left on the SST body
   // (the outline nowhere comes within the natural point j_b / 2 of the wake cut, where it would
-  // not be fitted; there R would be below R_max / 4).
+  // not be fitted).
   AircraftGeometry g = sstWing();
   g.body = searsHaack(0.0, 11.5, 0.33);
   const geometry::BodySurface body(g.body);
@@ -395,6 +395,7 @@ TEST(WingBodyGrid, TheBodysOutlineIsAGridLineSoNoFaceStraddlesTheCrown) {
       return on_circle ? Crown : Symmetry;
     };
     std::size_t straddling = 0, body_faces = 0, crowns = 0;
+    std::pair<std::size_t, std::size_t> first{0, 0};
     for (std::size_t i = 0; i + 1 < b.points[0]; ++i) {
       for (std::size_t j = 0; j < b.points[1]; ++j) crowns += where(i, j) == Crown;
       for (std::size_t j = 0; j + 1 < b.points[1]; ++j) {
@@ -407,15 +408,11 @@ TEST(WingBodyGrid, TheBodysOutlineIsAGridLineSoNoFaceStraddlesTheCrown) {
           cuts = cuts || (lo == Body && hi == Symmetry) || (lo == Symmetry && hi == Body);
         }
         body_faces += on_body;
-        if (cuts) {
-          ++straddling;
-          const double x = 0.5 * (b.point(i, j, 0).x() + b.point(i + 1, j + 1, 0).x());
-          EXPECT_LT(body.radius(x), 0.25 * 0.33) << "face " << i << ", " << j << " at x = " << x;
-        }
+        if (cuts && straddling++ == 0) first = {i, j};
       }
     }
     EXPECT_GT(body_faces, 200u);
-    EXPECT_EQ(straddling, 0u);
+    EXPECT_EQ(straddling, 0u) << "the first at face " << first.first << ", " << first.second;
     // Both crowns of every cross-section the root plane's lines cut: a point each.
     EXPECT_GT(crowns, std::size_t(2 * 32 * (1 << level) / 2));
   }
