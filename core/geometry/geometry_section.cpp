@@ -28,7 +28,8 @@ ParamSchema wingSchema() {
       .byDefault("flat")
       .doc(
           "flat: the tip section closed over the first grid plane beyond it; rounded: the "
-          "thickness falls as a half ellipse over the tip section's half thickness");
+          "thickness falls as a quarter ellipse over the tip section's half thickness (the "
+          "wing_c_h grid needs two span cells inside it: see its tip_spacing)");
   return s;
 }
 

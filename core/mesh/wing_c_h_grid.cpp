@@ -117,6 +117,24 @@ GridSet wingCHGrid(const AircraftGeometry& geometry, const WingGridSettings& s) 
   // Beyond it every plane's section is the tip chord with no thickness: a slit.
   const geometry::LocalChord tip = wing.chordAt(wing.tipY());
   const double tip_half = 0.5 * wing.thicknessRatio(wing.tipY()) * tip.chord;  // [m]
+  if (geometry.wing.tip == WingTip::Rounded) {
+    // The rounding needs span planes inside it: with fewer than two cells across the tip
+    // section's half thickness it would be the flat tip (a thin wing's is a few millimetres).
+    auto across = [&](double fraction) {
+      const std::vector<double> yf = spanPlanes(0.0, wing.tipY(), far, n_wing, n_beyond, fraction);
+      return n_wing < 2 ? wing.tipY() : wing.tipY() - yf[n_wing - 2];
+    };
+    if (across(s.tip_spacing_fraction) > tip_half) {
+      double lo = 0.0, hi = s.tip_spacing_fraction;  // the largest fraction that gives two cells
+      for (int n = 0; n < 60; ++n) (across(0.5 * (lo + hi)) > tip_half ? hi : lo) = 0.5 * (lo + hi);
+      throw Error(fmt::format(
+          "geometry.wing.tip: rounded: the rounding, over the tip section's half thickness ({:.4g} "
+          "m), lies within fewer than 2 span cells at this level (the last two are {:.4g} m "
+          "together), so the tip would be the flat one: set aerodynamics.grid.tip_spacing to at "
+          "most {:.3g} (found {}), or tip: flat",
+          tip_half, across(s.tip_spacing_fraction), lo, s.tip_spacing_fraction));
+    }
+  }
   auto closing = [&](double yk) {
     if (yk >= wing.tipY()) return 0.0;
     if (geometry.wing.tip == WingTip::Flat) return 1.0;

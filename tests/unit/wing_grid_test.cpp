@@ -25,6 +25,7 @@
 namespace gustwb::mesh {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
@@ -131,11 +132,13 @@ std::size_t wallFaces(const flow::Boundaries& b) {
 }
 
 TEST(WingCHGrid, ValidCellsAtSweepsOf0To70DegAndThicknessOf3To12Percent) {
-  const WingGridSettings s = coarse32(2.5e-4);
   for (double sweep : {0.0, 35.0, 70.0})
     for (double t : {0.03, 0.12})
       for (WingTip tip : {WingTip::Flat, WingTip::Rounded}) {
         SCOPED_TRACE(::testing::Message() << "sweep " << sweep << " deg, t/c " << t);
+        WingGridSettings s = coarse32(2.5e-4);
+        // The rounding, over 7.5 mm at 3 %, gets its two span cells (the tip's 1/16 m at 0.04).
+        if (tip == WingTip::Rounded) s.tip_spacing_fraction = 0.04;
         AircraftGeometry g = taperedWing(sweep, t, SectionShape::Naca4);
         g.wing.tip = tip;
         const GridSet grid = wingCHGrid(g, s);
@@ -154,15 +157,50 @@ TEST(WingCHGrid, ValidCellsAtSweepsOf0To70DegAndThicknessOf3To12Percent) {
         for (const auto& w : flow::wallForces(blocks, bc, flow::freestream(0.5, 0.0)))
           y_max = std::max(y_max, w.centre.y());
         EXPECT_LT(y_max, 1.0);
-        // The far field at least 20 root chords (1 m) from every point of the wing's surface.
+        // The far field at least 20 root chords (1 m) from every point of the wing's surface, to
+        // the rounding of y_tip + 20 - y_tip (a few 1e-15 with some tip spacings).
         double nearest = 1e300;
         for (std::size_t k = 0; k < b.points[2]; ++k)
           for (std::size_t i = 0; i < b.points[0]; ++i)
             for (std::size_t kw = 0; kw <= 16; ++kw)
               for (std::size_t iw = 8; iw <= 40; ++iw)
                 nearest = std::min(nearest, (b.point(i, 16, k) - b.point(iw, 0, kw)).norm());
-        EXPECT_GE(nearest, 20.0);
+        EXPECT_GE(nearest, 20.0 - 1e-12);
       }
+}
+
+TEST(WingCHGrid, ARoundedTipNeedsSpanCellsInsideItsRounding) {
+  // A 3 % tip 0.5 m long rounds over 7.5 mm; the default tip spacing, a quarter of 1/16 m, puts
+  // the rounding inside the last span cell, where it would be the flat tip. Refused, with the
+  // tip spacing that gives it two cells.
+  AircraftGeometry g = taperedWing(35.0, 0.03, SectionShape::Naca4);
+  g.wing.tip = WingTip::Rounded;
+  WingGridSettings s = coarse32(2.5e-4);
+  EXPECT_THAT([&] { wingCHGrid(g, s); },
+              ThrowsMessage<Error>(AllOf(HasSubstr("geometry.wing.tip: rounded"),
+                                         HasSubstr("half thickness (0.0075 m)"),
+                                         HasSubstr("tip_spacing to at most 0.0497 (found 0.25)"))));
+  // With it, the plane before the tip is the quarter ellipse's: its section is the flat tip's
+  // scaled by sqrt(1 - r^2), r its distance into the rounding over the 7.5 mm.
+  s.tip_spacing_fraction = 0.0497;
+  double y_15 = 0.0;
+  auto thickness = [&](WingTip tip) {
+    g.wing.tip = tip;
+    const StructuredBlock b = wingCHGrid(g, s).blocks.front();
+    y_15 = b.point(8, 0, 15).y();
+    double z_lo = 0.0, z_hi = 0.0;
+    for (std::size_t i = 8; i <= 40; ++i) {
+      z_lo = std::min(z_lo, b.point(i, 0, 15).z());
+      z_hi = std::max(z_hi, b.point(i, 0, 15).z());
+    }
+    return z_hi - z_lo;
+  };
+  const double flat = thickness(WingTip::Flat), rounded = thickness(WingTip::Rounded);
+  const double r = (y_15 - (1.0 - 0.0075)) / 0.0075;
+  ASSERT_GT(r, 0.0);
+  ASSERT_LT(r, 1.0);
+  EXPECT_GT(flat, 0.95 * 0.03 * 0.5);  // the tip section's thickness, at the cosine's points
+  EXPECT_NEAR(rounded / flat, std::sqrt(1.0 - r * r), 1e-9);
 }
 
 TEST(WingCHGrid, ViscousGridsWithLinesLeavingTheWallAlongItsNormalAreValidToo) {
