@@ -32,6 +32,7 @@ add_executable(unit_tests
   unit/gust_file_test.cpp
   unit/frequency_response_test.cpp
   unit/entropy_fix_test.cpp
+  unit/hllew_blend_test.cpp
   unit/interface_test.cpp
   unit/mirror_boundary_test.cpp
   unit/params_test.cpp

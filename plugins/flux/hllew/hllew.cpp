@@ -21,6 +21,18 @@
 // logarithms (hllewFluxes) decides without one. The paper gives the idea,
 // not the function: this ramp and its defaults are gustwb's choice.
 //
+// HLLEW restores the linear waves fully where U = 0 (delta = 1): a blended face along a wall or
+// an attachment line, where the face-normal velocity vanishes, keeps no dissipation of its
+// entropy and shear waves at all, less than the Roe part's entropy_fix_linear gives the faces
+// beside it. entropy_fix_blend > 0 keeps at least the dissipation of Roe's with that fix on the
+// blended faces' linear waves, in inviscid flow only (a boundary layer's faces keep HLLEW's):
+//
+//   restore = max(restore, |lambda_0|_fixed / 2 - |b+ b-| / (b+ - b-)),
+//
+// |lambda_0|_fixed Harten's |U| with delta = entropy_fix_blend (|U| + a). 0, the default, is
+// Obayashi's HLLEW. (The SST stand-in's Euler cruise stalls 3-4 orders down without it:
+// docs/sst_results.md, "Where the cruise stalls".)
+//
 // On the faces of a region where the grid expects a captured vortex sheet (FaceStates::sheet)
 // Roe's flux takes entropy_fix_sheet instead of entropy_fix_linear on its linear waves; the
 // blended faces (a shock's) keep entropy_fix_linear in their Roe part. (The M6's sheet converges
@@ -28,7 +40,7 @@
 // iteration 3-5 % dearer, with no flags at all.)
 //
 //   flux: {plugin: hllew, entropy_switch: 0.01, entropy_fix: 0.1, entropy_fix_linear: 0.1,
-//          entropy_fix_sheet: 0.3}
+//          entropy_fix_sheet: 0.3, entropy_fix_blend: 0}
 #include <algorithm>
 #include <cmath>
 
@@ -51,6 +63,15 @@ class Hllew final : public gustwb::FluxScheme {
             "Relative jump of p / rho^gamma across a face at which the flux is all HLLEW; below it "
             "the flux blends linearly towards Roe's, reached at a tenth of it");
     gustwb::euler::EntropyFix::declare(s);
+    s.real("entropy_fix_blend")
+        .unit("-")
+        .byDefault(0.0)
+        .atLeast(0.0)
+        .atMost(1.0)
+        .doc(
+            "On the faces blended towards HLLEW, in inviscid flow only: their entropy and shear "
+            "waves keep at least the dissipation of Roe's with Harten's fix delta = "
+            "entropy_fix_blend (|U| + a); 0: HLLEW's own, none where U = 0");
     return s;
   }
 
@@ -58,18 +79,21 @@ class Hllew final : public gustwb::FluxScheme {
       : switch_(p.real("entropy_switch")),
         j0_(0.1 * switch_),
         fix_(gustwb::euler::EntropyFix::read(p)),
-        sheet_fix_(gustwb::euler::EntropyFix::readSheet(p)) {}
+        sheet_fix_(gustwb::euler::EntropyFix::readSheet(p)),
+        blend_fix_(p.real("entropy_fix_blend")) {}
 
   void flux(const gustwb::GasModel& gas, const gustwb::FaceStates& in,
             const gustwb::FaceFluxes& out) const override {
-    hllewFluxes(gas.gamma, fix_.in(gas), sheet_fix_.in(gas), switch_, j0_, in, out);
+    hllewFluxes(gas.gamma, fix_.in(gas), sheet_fix_.in(gas), gas.viscous ? 0.0 : blend_fix_,
+                switch_, j0_, in, out);
   }
 
  private:
   // The batch: Roe's flux and the HLLEW blend of the faces with an entropy jump above j0.
   GUSTWB_VECTOR_KERNEL static void hllewFluxes(double gamma, const gustwb::euler::EntropyFix& fix,
                                                const gustwb::euler::EntropyFix& sheet_fix,
-                                               double j1, double j0, const gustwb::FaceStates& in,
+                                               double blend_fix, double j1, double j0,
+                                               const gustwb::FaceStates& in,
                                                const gustwb::FaceFluxes& out) {
     using namespace gustwb::euler;
     // Roe's flux on every face first (one vectorised loop), then the faces whose entropy jump
@@ -120,7 +144,12 @@ class Hllew final : public gustwb::FluxScheme {
         const Conserved roe = roeFlux(fl, fr, w, fix);
         const SignalSpeeds s = einfeldtSpeeds(l, r, f, gamma, w);
         const Conserved hlle = hlleFlux(fl, fr, conserved(l, gamma), conserved(r, gamma), s);
-        const double restore = s.plus * s.minus / (s.plus - s.minus) * w.a / (w.a + std::abs(w.U));
+        const double hlle_linear = s.plus * s.minus / (s.plus - s.minus);  // -|b+ b-| / (b+ - b-)
+        double restore = hlle_linear * w.a / (w.a + std::abs(w.U));
+        if (blend_fix > 0.0) {
+          const double delta0 = blend_fix * (std::abs(w.U) + w.a);
+          restore = std::max(restore, 0.5 * fixedAbs(w.U, delta0, 1.0 / delta0) + hlle_linear);
+        }
         const double theta = b.theta[m];
         for (int q = 0; q < 5; ++q) {
           const double hllew = hlle[q] - restore * (w.entropy[q] + w.shear[q]);
@@ -163,6 +192,7 @@ class Hllew final : public gustwb::FluxScheme {
   double j0_;                            // ... and below which the flux is Roe's
   gustwb::euler::EntropyFix fix_;        // of the Roe part
   gustwb::euler::EntropyFix sheet_fix_;  // ... on a vortex sheet's faces
+  double blend_fix_;                     // the linear waves' fix on the blended faces
 };
 
 void registerAll(gustwb::PluginRegistrar& r) {
