@@ -30,8 +30,8 @@
 //   restore = max(restore, |lambda_0|_fixed / 2 - |b+ b-| / (b+ - b-)),
 //
 // |lambda_0|_fixed Harten's |U| with delta = entropy_fix_blend (|U| + a). 0, the default, is
-// Obayashi's HLLEW. (The SST stand-in's Euler cruise stalls 3-4 orders down without it:
-// docs/sst_results.md, "Where the cruise stalls".)
+// Obayashi's HLLEW. (The SST stand-in's Euler cruise stalls 3-4 orders down without it, and the
+// ONERA M6's stalls with it, in its wake cut's cells: docs/sst_results.md, "What stalls".)
 //
 // On the faces of a region where the grid expects a captured vortex sheet (FaceStates::sheet)
 // Roe's flux takes entropy_fix_sheet instead of entropy_fix_linear on its linear waves; the
