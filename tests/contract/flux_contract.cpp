@@ -37,12 +37,7 @@ class FluxContract : public ::testing::TestWithParam<std::string> {
   // One face through the plugin's batched interface, per unit area.
   static Conserved flux(const FluxScheme& s, const Primitive& l, const Primitive& r,
                         const Face& f) {
-    const double area = 1.0;
-    double m, mx, my, mz, e;
-    const FaceStates in{1,    &l.rho, &l.u, &l.v,  &l.w,  &l.p,  &r.rho, &r.u,
-                        &r.v, &r.w,   &r.p, &f.nx, &f.ny, &f.nz, &area,  &f.v_g};
-    s.flux(GasModel{kGamma}, in, FaceFluxes{&m, &mx, &my, &mz, &e});
-    return {m, mx, my, mz, e};
+    return test::faceFlux(s, l, r, f, GasModel{kGamma});
   }
   static Face randomFace(std::mt19937& g) {
     std::normal_distribution<double> n;

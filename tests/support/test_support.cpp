@@ -40,6 +40,16 @@ PluginRegistry& registry() {
   return *r;
 }
 
+euler::Conserved faceFlux(const FluxScheme& s, const euler::Primitive& l, const euler::Primitive& r,
+                          const euler::Face& f, const GasModel& gas) {
+  const double area = 1.0;
+  double m, mx, my, mz, e;
+  const FaceStates in{1,    &l.rho, &l.u, &l.v,  &l.w,  &l.p,  &r.rho, &r.u,
+                      &r.v, &r.w,   &r.p, &f.nx, &f.ny, &f.nz, &area,  &f.v_g};
+  s.flux(gas, in, FaceFluxes{&m, &mx, &my, &mz, &e});
+  return {m, mx, my, mz, e};
+}
+
 std::vector<std::string> discover(PluginKind kind) {
   return registry().names(kind);
 }

@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "gustwb/euler_flux.hpp"
 #include "gustwb/flux_scheme.hpp"
 #include "gustwb/plugin.hpp"
 #include "io/yaml_tree.hpp"
@@ -26,6 +27,10 @@ PluginRegistry& registry();
 std::vector<std::string> discover(PluginKind kind);
 // "one_minus_cosine" -> "OneMinusCosine" (gtest names are alphanumeric).
 std::string gtestName(const std::string& name);
+
+// One face through a flux plugin's batched interface, per unit area.
+euler::Conserved faceFlux(const FluxScheme& s, const euler::Primitive& l, const euler::Primitive& r,
+                          const euler::Face& f, const GasModel& gas);
 
 // The example configuration of a plugin: its section of example.yaml (beside its sources).
 struct Example {

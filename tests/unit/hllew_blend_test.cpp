@@ -20,12 +20,7 @@ constexpr double kGamma = 1.4;
 
 Conserved flux(const FluxScheme& s, const Primitive& l, const Primitive& r, const Face& f,
                bool viscous = false) {
-  const double area = 1.0;
-  double m, mx, my, mz, e;
-  const FaceStates in{1,    &l.rho, &l.u, &l.v,  &l.w,  &l.p,  &r.rho, &r.u,
-                      &r.v, &r.w,   &r.p, &f.nx, &f.ny, &f.nz, &area,  &f.v_g};
-  s.flux(GasModel{kGamma, viscous}, in, FaceFluxes{&m, &mx, &my, &mz, &e});
-  return {m, mx, my, mz, e};
+  return test::faceFlux(s, l, r, f, GasModel{kGamma, viscous});
 }
 
 // A contact and a shear layer at rest across a face whose normal is z: density 1 and 1.5 at one
