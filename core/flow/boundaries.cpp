@@ -609,4 +609,38 @@ void Boundaries::exchange(std::vector<FlowBlock>& blocks,
   }
 }
 
+void Boundaries::exchange(std::vector<Field>& fields) const {
+  // From another rank: whether the donor block has the field, and its five values.
+  constexpr int width = 1 + kVars;
+  std::vector<std::vector<double>> received;
+  if (!peers_.empty())
+    exchangeRemote(
+        [&](const HaloCopy& c, double* out) {
+          const Field& donor = fields[std::size_t(c.donor_block)];
+          const bool held = !donor.v[0].empty();
+          out[0] = held ? 1.0 : 0.0;
+          for (int v = 0; v < kVars; ++v)
+            out[1 + v] = held ? donor.v[std::size_t(v)][std::size_t(c.donor)] : 0.0;
+        },
+        width, received);
+  for (std::size_t n = 0; n < copies_.size(); ++n) {
+    const HaloCopy& copy = copies_[n];
+    Field& target = fields[std::size_t(copy.target_block)];
+    if (!owner_.empty() && owner_[std::size_t(copy.target_block)] != ranks_->rank()) continue;
+    if (target.v[0].empty()) continue;
+    if (!remote_at_.empty() && remote_at_[n] >= 0) {
+      const double* v = received[std::size_t(remote_from_[n])].data() + width * remote_at_[n];
+      if (v[0] != 0.0)
+        for (int w = 0; w < kVars; ++w)
+          target.v[std::size_t(w)][std::size_t(copy.target)] = v[1 + w];
+      continue;
+    }
+    const Field& donor = fields[std::size_t(copy.donor_block)];
+    if (donor.v[0].empty()) continue;
+    for (int w = 0; w < kVars; ++w)
+      target.v[std::size_t(w)][std::size_t(copy.target)] =
+          donor.v[std::size_t(w)][std::size_t(copy.donor)];
+  }
+}
+
 }  // namespace gustwb::flow

@@ -129,6 +129,10 @@ class Boundaries {
   // The interface halo cells of a per-cell field (as the eddy viscosity) take their donors'
   // values; blocks whose field is empty are left alone.
   void exchange(std::vector<FlowBlock>& blocks, std::vector<double> FlowBlock::*field) const;
+  // The same for a five-variable field held beside the blocks (fields[bi] laid out as block bi's
+  // cells, halos included; empty for a block this rank does not hold), as a multigrid level's
+  // coarse correction.
+  void exchange(std::vector<Field>& fields) const;
 
   // Walls without slip (a viscous flow): the halo velocity is the mirror of the interior's
   // through the wall's velocity (its normal grid speed; the tangential motion of a moving wall

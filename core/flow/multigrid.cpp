@@ -1,5 +1,7 @@
 #include "flow/multigrid.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <utility>
 
 #include <fmt/format.h>
@@ -56,6 +58,58 @@ void forEachChild(const FlowBlock& coarse, const FlowBlock& fine, Visit&& visit)
       }
 }
 
+// The first halo layer of a coarse correction dQ (interior cells set, interface halos exchanged,
+// `interface` marking the latter; empty: none): every other halo cell takes the value of the
+// nearest cell that has one, found by pulling the fewest of its out-of-block indices back onto
+// the block's edge (a physical boundary's halo takes its edge cell's; an edge between an interface
+// and a wall takes the neighbour block's wall cell).
+void fillCorrectionHalo(const FlowBlock& c, const std::vector<char>& interface, Field& dQ) {
+  std::array<long, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  for (int d = 0; d < 3; ++d) {
+    const long layer = c.halo[std::size_t(d)] > 0 ? 1 : 0;
+    lo[std::size_t(d)] = -layer;
+    hi[std::size_t(d)] = c.cells[std::size_t(d)] - 1 + layer;
+  }
+  const auto has_value = [&](const std::array<long, 3>& x) {
+    bool inside = true;
+    for (int d = 0; d < 3; ++d)
+      inside = inside && x[std::size_t(d)] >= 0 && x[std::size_t(d)] < c.cells[std::size_t(d)];
+    return inside || (!interface.empty() && interface[std::size_t(c.index(x[0], x[1], x[2]))]);
+  };
+  for (long k = lo[2]; k <= hi[2]; ++k)
+    for (long j = lo[1]; j <= hi[1]; ++j)
+      for (long i = lo[0]; i <= hi[0]; ++i) {
+        const std::array<long, 3> x{i, j, k};
+        if (has_value(x)) continue;
+        int out[3], n_out = 0;
+        for (int d = 0; d < 3; ++d)
+          if (x[std::size_t(d)] < 0 || x[std::size_t(d)] >= c.cells[std::size_t(d)])
+            out[n_out++] = d;
+        // Subsets of the out-of-block directions to pull back, by size, then in index order; the
+        // full set gives an interior cell.
+        std::array<long, 3> from = x;
+        for (int size = 1; size <= n_out; ++size) {
+          bool found = false;
+          for (int subset = 1; subset < (1 << n_out) && !found; ++subset) {
+            if (std::popcount(unsigned(subset)) != size) continue;
+            std::array<long, 3> y = x;
+            for (int e = 0; e < n_out; ++e)
+              if ((subset >> e) & 1)
+                y[std::size_t(out[e])] =
+                    std::clamp(y[std::size_t(out[e])], 0L, c.cells[std::size_t(out[e])] - 1);
+            if (has_value(y)) {
+              from = y;
+              found = true;
+            }
+          }
+          if (found) break;
+        }
+        const std::size_t to = std::size_t(c.index(i, j, k)),
+                          m = std::size_t(c.index(from[0], from[1], from[2]));
+        for (int v = 0; v < kVars; ++v) dQ.v[std::size_t(v)][to] = dQ.v[std::size_t(v)][m];
+      }
+}
+
 }  // namespace
 
 Multigrid::Multigrid(FlowSolver& finest, int levels, double damping, int cycle_index)
@@ -94,6 +148,13 @@ Multigrid::Multigrid(FlowSolver& finest, int levels, double damping, int cycle_i
     for (std::size_t bi = 0; bi < coarse_.back()->blocks().size(); ++bi)
       if (!finest.threads().owns(bi)) setStorage(coarse_.back()->blocks()[bi], BlockStorage::Grid);
     restricted_.emplace_back(coarse_.back()->blocks().size());
+    std::vector<std::vector<char>> marks(coarse_.back()->blocks().size());
+    for (const HaloCopy& copy : coarse_.back()->boundaries().copies()) {
+      std::vector<char>& m = marks[std::size_t(copy.target_block)];
+      if (m.empty()) m.assign(coarse_.back()->blocks()[std::size_t(copy.target_block)].size(), 0);
+      m[std::size_t(copy.target)] = 1;
+    }
+    interface_halo_.push_back(std::move(marks));
     above = coarse_.back().get();
   }
 }
@@ -240,13 +301,31 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
     coarse.relax(cfl, omega);
     descend(level + 1, cfl, omega);
   }
+  // The coarse correction Q_H - I Q_h of every coarse cell, once (not once a child and corner),
+  // in the place of I Q_h; then its first halo layer: across an interface the neighbour block's
+  // correction (an exchange, as of the state), elsewhere that of the nearest cell that has one.
+  threads.forEach(blocks, [&](std::size_t bi, int) {
+    const FlowBlock& c = coarse.blocks()[bi];
+    Field& iq = restricted_[level][bi];
+    for (int v = 0; v < kVars; ++v)
+      for (long k = 0; k < c.cells[2]; ++k)
+        for (long j = 0; j < c.cells[1]; ++j)
+          for (long i = 0; i < c.cells[0]; ++i) {
+            const std::size_t m = std::size_t(c.index(i, j, k));
+            iq.v[v][m] = c.Q.v[v][m] - iq.v[v][m];
+          }
+  });
+  coarse.boundaries().exchange(restricted_[level]);
+  threads.forEach(blocks, [&](std::size_t bi, int) {
+    fillCorrectionHalo(coarse.blocks()[bi], interface_halo_[level][bi], restricted_[level][bi]);
+  });
   // Carry the coarse correction to the fine cells, interpolated (bi- or trilinearly, weights 3/4
-  // and 1/4 per direction from the coarse cell and its neighbour towards the child; the cell
-  // itself at a block's edge), where it keeps the state admissible.
+  // and 1/4 per direction from the coarse cell and its neighbour towards the child, in the halo
+  // at a block's edge), where it keeps the state admissible.
   threads.forEach(blocks, [&](std::size_t bi, int) {
     const FlowBlock& c = coarse.blocks()[bi];
     FlowBlock& f = fine.blocks()[bi];
-    Field& iq = restricted_[level][bi];
+    const Field& dQ_H = restricted_[level][bi];
     const std::array<long, 3> r = {f.cells[0] / c.cells[0], f.cells[1] / c.cells[1],
                                    f.cells[2] / c.cells[2]};
     // Per direction and fine index: the offsets of the home coarse cell and of its neighbour
@@ -261,17 +340,11 @@ void Multigrid::descend(std::size_t level, double cfl, double omega) {
       for (long x = 0; x < f.cells[d]; ++x) {
         const long h = x / r[d];
         const long side = r[d] == 1 ? 0 : (x % 2 == 0 ? -1 : 1);
-        const long n = h + side;
         home[d][std::size_t(x)] = h * c.stride[d];
-        toward[d][std::size_t(x)] = (n < 0 || n >= c.cells[d] ? h : n) * c.stride[d];
+        toward[d][std::size_t(x)] = (h + side) * c.stride[d];
       }
     }
-    // The coarse correction Q_H - I Q_h of every coarse cell, once (not once a child and
-    // corner), in the place of I Q_h, and each corner's weight, the product over the coarsened
-    // directions in their order.
-    for (int v = 0; v < kVars; ++v)
-      for (std::size_t m = 0; m < c.size(); ++m) iq.v[v][m] = c.Q.v[v][m] - iq.v[v][m];
-    const Field& dQ_H = iq;
+    // Each corner's weight: the product over the coarsened directions in their order.
     const int corners = 1 << n_coarsened;
     std::array<double, 8> weight{};
     for (int corner = 0; corner < corners; ++corner) {

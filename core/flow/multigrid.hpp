@@ -6,8 +6,10 @@
 //
 // with I Q_h the volume-weighted average of the fine cells (first-order reconstruction on the
 // coarse levels), and its correction Q_H - I Q_h, interpolated and damped, is added to the fine
-// cells, which are then smoothed once more (a V(1,1) cycle, or W(1,1) with cycle index 2). The
-// finest level's residual is the one reported, so convergence means the fine equations are met.
+// cells (across a block interface from the neighbour block's coarse cells, as within a block, so
+// that splitting a grid leaves the cycle as it was), which are then smoothed once more (a V(1,1)
+// cycle, or W(1,1) with cycle index 2). The finest level's residual is the one reported, so
+// convergence means the fine equations are met.
 #pragma once
 
 #include <memory>
@@ -45,8 +47,12 @@ class Multigrid {
   double damping_;
   int cycle_index_;
   std::vector<std::unique_ptr<FlowSolver>> coarse_;  // level 1, 2, ...
-  // I Q_h of each coarse level, per block; once the level is smoothed, Q_H - I Q_h in its place.
+  // I Q_h of each coarse level, per block; once the level is smoothed, Q_H - I Q_h in its place,
+  // with the first halo layer filled for the interpolation (descend).
   std::vector<std::vector<Field>> restricted_;
+  // Per coarse level and block: 1 for each halo cell that an interface fills (from a neighbour
+  // block, or the block itself across a C-grid's wake cut), indexed as the block's cells.
+  std::vector<std::vector<std::vector<char>>> interface_halo_;
 };
 
 }  // namespace gustwb::flow

@@ -7,6 +7,7 @@
 #include "flow/multigrid.hpp"
 #include "flow/steady_solver.hpp"
 #include "io/plot3d.hpp"
+#include "mesh/naca_c_grid.hpp"
 #include "support/naca0012_case.hpp"
 #include "support/test_support.hpp"
 
@@ -96,6 +97,51 @@ TEST(EulerSteady, MultigridConvergesTenOrdersToTheSingleGridSolution) {
   // digits the single-grid test reports.
   EXPECT_NEAR(c.cl, 0.33695, 1e-5);
   EXPECT_NEAR(c.cd, 0.022478, 1e-5);
+}
+
+// Splitting a grid leaves the multigrid cycle as it was: the coarse correction is interpolated
+// across an interface from the neighbour block's coarse cells, as within a block. When a block's
+// edge cell took its own coarse cell's correction whole, the free plunge's case (the generated
+// C-grid as its workflow builds it, M 0.5, alpha 0) split at the leading edge stalled at a residual
+// of 3e-2 (2.6 orders) whatever the cycles, the largest residual in the cell next to the cut. The
+// workflows' cycle: W, damping 0.7, four levels.
+TEST(EulerSteady, MultigridOnTheGridSplitAtItsLeadingEdgeConvergesAsOnTheWholeGrid) {
+  mesh::NacaCGridSettings grid;  // the workflow's: lines off the wall along its normals
+  grid.wake_aspect_ratio = 200.0;
+  grid.orthogonal_wall = 0.1;
+  grid.far_field_follow = 1.0;
+  SteadySettings s;
+  s.iterations = 600;
+  s.residual_drop = 6;
+  s.multigrid_levels = 4;
+  s.multigrid_cycle_index = 2;
+  const auto loads = [](const FlowSolver& solver) {
+    return wallCoefficients(solver.blocks(), solver.boundaries(), solver.freestream(), 0.0, 1.0,
+                            {0.25, 0.0, 0.0});
+  };
+  auto whole = test::generatedNaca(grid, 0.5, 0.0);
+  const SteadyResult r_whole = whole->solveSteady(s);
+  const Coefficients c_whole = loads(*whole);
+
+  std::vector<FlowBlock> blocks;
+  for (const auto& g : splitAtLeadingEdge(mesh::nacaCGrid(grid)))
+    blocks.push_back(makeFlowBlock(g));
+  const FaceKinds kinds = mesh::nacaCGridBoundaries();
+  FlowSolver split(std::move(blocks), {kinds, kinds}, test::fluxScheme("hllew"),
+                   freestream(0.5, 0.0), Reconstruction{});
+  split.initializeFreestream();
+  EXPECT_EQ(split.boundaries().interfaceCells(), 2u * (64u + 40u));
+  const SteadyResult r_split = split.solveSteady(s);
+  const Coefficients c_split = loads(split);
+  RecordProperty("cycles_whole", std::to_string(r_whole.iterations));
+  RecordProperty("cycles_split", std::to_string(r_split.iterations));
+  ASSERT_GE(r_whole.orders, 6.0);
+  EXPECT_GE(r_split.orders, 6.0);
+  // Only the LU-SGS sweeps' order differs between the two (each block is swept alone).
+  EXPECT_LE(std::abs(r_split.iterations - r_whole.iterations), r_whole.iterations / 10);
+  // Both meet the same discrete equations to 6 orders: a lift of zero and the same drag.
+  EXPECT_NEAR(c_split.cl, c_whole.cl, 1e-6);
+  EXPECT_NEAR(c_split.cd, c_whole.cd, 1e-6);
 }
 
 TEST(EulerSteady, CoarseningHalvesEveryDirectionThatIsNotThin) {
