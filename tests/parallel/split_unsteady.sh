@@ -23,6 +23,13 @@ dt=$(sed -n 's/^  dt: *\([0-9.e+-]*\).*/\1/p' "$work/unsplit/workflow.resolved.y
 half=$(awk -v d="$dt" 'BEGIN { printf "%.17g", d / 2 }')
 run split --set "time.steps=$steps" --set "aerodynamics.grid.max_block_cells=$max_cells"
 run half_step --set "time.steps=$((2 * steps))" --set "time.dt=$half"
+# Each run's cruise reaches its residual drop (the split grid's multigrid once stalled at 2.6
+# orders where the whole grid's falls 6: the histories then start from different cruises).
+for name in unsplit split half_step; do
+  if grep -q "did not reach its residual drop" "$work/$name.log"; then
+    echo "the run '$name' did not converge its cruise"; grep "steady solution" "$work/$name.log"; exit 1
+  fi
+done
 blocks=$(sed -n 's/.*grid: split into \([0-9]*\) blocks.*/\1/p' "$work/split.log")
 [ -n "$blocks" ] && [ "$blocks" -ge 4 ] || { echo "the grid was not split into 4 blocks or more"; exit 1; }
 # Columns by name: CL and dn [g]; step n of dt is step 2n of dt / 2.
